@@ -1,0 +1,133 @@
+"""``sense_body``: what a player feels of itself every cycle (``BodySenderPlayerV18``).
+
+:func:`sense_body` returns the structured message (layout in
+:mod:`domains.soccer.protocol.parse`); :func:`~domains.soccer.protocol.render.render`
+prints it byte-identical to the server's::
+
+    (sense_body 0 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0)
+     (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0)
+     (change_focus 0) (arm (movable 0) (expires 0) (target 0 0) (count 0))
+     (focus (target none) (count 0)) (tackle (expires 0) (count 0)) (collision none)
+     (foul (charged 0) (card none)) (focus_point 0 0))
+
+Values as the server computes them: speed ``Quantize(|v|, 0.01)`` and its
+direction ``(int)deg(normalize(vel.th - body - neck))`` (truncated, printed
+even at speed 0), ``head_angle (int)deg(neck)``, the arm's target relative to
+the face rounded to 0.1 (direction then truncated), the focus point's distance
+and direction in degrees.  Every float is rounded to the 6 significant digits
+the text shows, so ``parse(render(x)) == x``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from domains.soccer.params import ServerParams
+from domains.soccer.protocol._fmt import g6
+from domains.soccer.protocol.render import SENSE_BODY_COUNTS
+from domains.soccer.server.angles import RAD2DEG, normalize
+from domains.soccer.server.state import (
+    BALL_COLLIDE,
+    C_ATTENTIONTO,
+    C_POINTTO,
+    C_TACKLE,
+    COUNT_NAMES,
+    N_PLAYERS,
+    PLAYER_COLLIDE,
+    POST_COLLIDE,
+    QUALITY_HIGH,
+    VIEW_WIDTH_NAMES,
+    GameState,
+    side_char,
+    side_of,
+    unum_of,
+)
+
+__all__ = ["sense_body", "arm_state", "arm_rel_dir"]
+
+_COUNT_COLUMN = {name: k for k, name in enumerate(COUNT_NAMES)}
+
+
+def _head(x: float, y: float) -> float:
+    return 0.0 if x == 0.0 and y == 0.0 else math.atan2(y, x)
+
+
+def arm_state(params: ServerParams, state: GameState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per player: (pointing, cycles till movable, cycles till expiry), as ``Arm`` reports them.
+
+    The arm's age is ``state.arm_timer`` (``Arm::M_timer``: 0 at a pointto, aged at every
+    step): pointing while ``< point_to_duration``, movable once ``>= point_to_ban``.
+    """
+    timer = getattr(state, "arm_timer", None)
+    if timer is None:  # the state's first layout (absolute cycles); kept until the arm timer lands
+        pointing = state.arm_pointing & (state.time < state.arm_expires_at)
+        movable = np.maximum(0, state.arm_movable_at - state.time)
+        expires = np.where(pointing, state.arm_expires_at - state.time, 0)
+        return pointing, movable, expires
+    pointing = timer < params.point_to_duration
+    movable = np.maximum(0, params.point_to_ban - timer)
+    expires = np.where(pointing, params.point_to_duration - timer, 0)
+    return pointing, movable, expires
+
+
+def arm_rel_dir(state: GameState) -> np.ndarray:
+    """``Arm::getRelDir`` of every player: the head of its arm target seen from its own face (radians)."""
+    s = state
+    tx = s.arm_target[:, 0] - s.pos[:N_PLAYERS, 0]
+    ty = s.arm_target[:, 1] - s.pos[:N_PLAYERS, 1]
+    rot = -(s.body_committed + s.neck_committed)
+    c, sn = np.cos(rot), np.sin(rot)
+    rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
+    return np.where((rx == 0.0) & (ry == 0.0), 0.0, np.arctan2(ry, rx))
+
+
+def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]:
+    """Player ``i``'s ``sense_body`` now (sent every cycle right after the step)."""
+    s = state
+    body = float(s.body_committed[i])
+    neck = float(s.neck_committed[i])
+    face = body + neck
+    vx, vy = s.vel[i].tolist()
+    speed = math.sqrt(vx * vx + vy * vy)
+    counts = s.counts[i].tolist()
+
+    pointing, movable, expires = arm_state(params, s)
+    arm_dist, arm_dir = 0.0, 0
+    if pointing[i]:
+        tx = float(s.arm_target[i, 0] - s.pos[i, 0])
+        ty = float(s.arm_target[i, 1] - s.pos[i, 1])
+        c, sn = math.cos(-face), math.sin(-face)
+        rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
+        arm_dist = g6(round(math.hypot(rx, ry) * 10.0) * 0.1)
+        arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
+
+    target = int(s.attention[i])
+    flags = int(s.flags[i])
+    collision = [name for bit, name in ((BALL_COLLIDE, "ball"), (PLAYER_COLLIDE, "player"),
+                                        (POST_COLLIDE, "post")) if flags & bit]
+    card = "red" if s.red[i] else "yellow" if s.yellow[i] > 0 else "none"
+    return {
+        "type": "sense_body",
+        "time": s.time,
+        "view_quality": "high" if s.view_quality[i] == QUALITY_HIGH else "low",
+        "view_width": VIEW_WIDTH_NAMES[int(s.view_width[i])],
+        "stamina": g6(float(s.stamina[i])),
+        "effort": g6(float(s.effort[i])),
+        "capacity": g6(float(s.capacity[i])),
+        "speed": g6(round(speed / 0.01) * 0.01),
+        "speed_dir": int(normalize(_head(vx, vy) - body - neck) * RAD2DEG),
+        "head_angle": int(neck * RAD2DEG),
+        "counts": {name: counts[_COUNT_COLUMN[name]] for name in SENSE_BODY_COUNTS},
+        "arm": {"movable": int(movable[i]), "expires": int(expires[i]), "dist": arm_dist,
+                "dir": arm_dir, "count": counts[C_POINTTO]},
+        "focus": {"side": None if target < 0 else side_char(side_of(target)),
+                  "unum": None if target < 0 else unum_of(target),
+                  "count": counts[C_ATTENTIONTO]},
+        "tackle": {"expires": int(s.tackle_cycles[i]), "count": counts[C_TACKLE]},
+        "collision": collision,
+        "foul": {"charged": int(s.foul_cycles[i]), "card": card},
+        "focus_point": {"dist": g6(float(s.focus_dist[i])), "dir": g6(float(s.focus_dir[i]) * RAD2DEG)},
+    }
