@@ -13,9 +13,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from domains.soccer.protocol._fmt import fmt
+from domains.soccer.protocol.numbers import fmt
 
-__all__ = ["render", "render_object", "SENSE_BODY_COUNTS"]
+__all__ = ["render", "render_object", "as_shown", "SENSE_BODY_COUNTS"]
 
 #: the command counts of ``sense_body`` in the server's order (SerializerPlayerStdv1/5/7/18)
 SENSE_BODY_COUNTS = ("kick", "dash", "turn", "say", "turn_neck", "catch", "move", "change_view",
@@ -23,7 +23,15 @@ SENSE_BODY_COUNTS = ("kick", "dash", "turn", "say", "turn_neck", "catch", "move"
 
 
 def _g(x: float) -> str:
-    return format(x, "g")
+    return format(x, "g")  # identical to C's %g, as fmt() prints floats
+
+
+def as_shown(x: float) -> float:
+    """``x`` as the text shows it: rounded to the 6 significant digits of ``%g``.
+
+    Structured sensations hold such values, so that ``parse(render(d)) == d``.
+    """
+    return float(format(x, "g"))
 
 
 def _player_name(o: dict[str, Any]) -> str:

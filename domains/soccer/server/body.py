@@ -26,8 +26,7 @@ from typing import Any
 import numpy as np
 
 from domains.soccer.params import ServerParams
-from domains.soccer.protocol._fmt import g6
-from domains.soccer.protocol.render import SENSE_BODY_COUNTS
+from domains.soccer.protocol.render import SENSE_BODY_COUNTS, as_shown
 from domains.soccer.server.angles import RAD2DEG, normalize
 from domains.soccer.server.state import (
     BALL_COLLIDE,
@@ -101,7 +100,7 @@ def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]
         ty = float(s.arm_target[i, 1] - s.pos[i, 1])
         c, sn = math.cos(-face), math.sin(-face)
         rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
-        arm_dist = g6(round(math.hypot(rx, ry) * 10.0) * 0.1)
+        arm_dist = as_shown(round(math.hypot(rx, ry) * 10.0) * 0.1)
         arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
 
     target = int(s.attention[i])
@@ -114,10 +113,10 @@ def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]
         "time": s.time,
         "view_quality": "high" if s.view_quality[i] == QUALITY_HIGH else "low",
         "view_width": VIEW_WIDTH_NAMES[int(s.view_width[i])],
-        "stamina": g6(float(s.stamina[i])),
-        "effort": g6(float(s.effort[i])),
-        "capacity": g6(float(s.capacity[i])),
-        "speed": g6(round(speed / 0.01) * 0.01),
+        "stamina": as_shown(float(s.stamina[i])),
+        "effort": as_shown(float(s.effort[i])),
+        "capacity": as_shown(float(s.capacity[i])),
+        "speed": as_shown(round(speed / 0.01) * 0.01),
         "speed_dir": int(normalize(_head(vx, vy) - body - neck) * RAD2DEG),
         "head_angle": int(neck * RAD2DEG),
         "counts": {name: counts[_COUNT_COLUMN[name]] for name in SENSE_BODY_COUNTS},
@@ -129,5 +128,5 @@ def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]
         "tackle": {"expires": int(s.tackle_cycles[i]), "count": counts[C_TACKLE]},
         "collision": collision,
         "foul": {"charged": int(s.foul_cycles[i]), "card": card},
-        "focus_point": {"dist": g6(float(s.focus_dist[i])), "dir": g6(float(s.focus_dir[i]) * RAD2DEG)},
+        "focus_point": {"dist": as_shown(float(s.focus_dist[i])), "dir": as_shown(float(s.focus_dir[i]) * RAD2DEG)},
     }

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from domains.soccer.params import ServerParams
-from domains.soccer.protocol._fmt import g6
+from domains.soccer.protocol.render import as_shown
 from domains.soccer.server.angles import RAD2DEG, normalize_array
 from domains.soccer.server.body import arm_rel_dir, arm_state
 from domains.soccer.server.field import PITCH_HALF_LENGTH
@@ -37,7 +37,7 @@ def global_view(params: ServerParams, state: GameState, kind: str = "see_global"
     ]
     bx, by = s.pos[BALL].tolist()
     bvx, bvy = s.vel[BALL].tolist()
-    objects.append({"name": "b", "x": g6(bx), "y": g6(by), "vx": g6(bvx), "vy": g6(bvy)})
+    objects.append({"name": "b", "x": as_shown(bx), "y": as_shown(by), "vx": as_shown(bvx), "vy": as_shown(bvy)})
     idx = np.flatnonzero(s.enabled).tolist()
     if not idx:
         return {"type": kind, "time": time, "objects": objects}
@@ -66,7 +66,7 @@ def global_view(params: ServerParams, state: GameState, kind: str = "see_global"
                     else "y" if s.yellow[p] > 0 or flags & YELLOW_CARD else None)
         objects.append({
             "name": "p", "team": team, "unum": p % N_TEAM + 1, "goalie": bool(s.goalie[p]),
-            "x": g6(x), "y": g6(y), "vx": g6(vx), "vy": g6(vy), "body": body[n], "neck": neck[n],
+            "x": as_shown(x), "y": as_shown(y), "vx": as_shown(vx), "vy": as_shown(vy), "body": body[n], "neck": neck[n],
             "point": pdir[n] if pointing[p] else None, "action": action, "card": card,
         })
     return {"type": kind, "time": time, "objects": objects}

@@ -72,7 +72,7 @@ from typing import Any
 import numpy as np
 
 from domains.soccer.params import ServerParams
-from domains.soccer.protocol._fmt import g6
+from domains.soccer.protocol.render import as_shown
 from domains.soccer.server.angles import DEG2RAD, EPS, RAD2DEG, normalize, normalize_array
 from domains.soccer.server.body import arm_rel_dir, arm_state
 from domains.soccer.server.field import (
@@ -133,7 +133,7 @@ def _decide(p: np.ndarray, u: np.ndarray) -> np.ndarray:
 
 def _g6(values: np.ndarray) -> list[float]:
     """Each value rounded to the 6 significant digits ``%g`` prints."""
-    return [g6(v) for v in values.tolist()]
+    return [as_shown(v) for v in values.tolist()]
 
 
 @dataclass
@@ -362,8 +362,8 @@ class Vision:
         achg = kc / 10.0
         big = np.flatnonzero((np.abs(dchg) >= 1000.0) | (np.abs(achg) >= 1e5))
         for n in big.tolist():
-            dchg[n] = g6(noisy[n] * (m[n] * 0.02))
-            achg[n] = g6(kc[n] * 0.1)
+            dchg[n] = as_shown(noisy[n] * (m[n] * 0.02))
+            achg[n] = as_shown(kc[n] * 0.1)
         gauss = self.gaussian[v][jj]
         if gauss.any():  # Gaussian see (v19 opt-in)
             noisy, dist, dchg = self._gaussian(gauss, oo, dS, f, radial, noisy, dist, dchg)

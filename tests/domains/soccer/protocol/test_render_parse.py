@@ -17,10 +17,11 @@ from domains.soccer.server.body import sense_body
 from domains.soccer.server.state import N_PLAYERS, GameState
 from domains.soccer.server.vision import Vision
 from tests.domains.soccer import sensor_messages as lit
+from tests.domains.soccer.reference_messages import PLAYER_TYPES_SEED_42
 
 LITERAL = (lit.SEE + lit.SENSE_BODY + lit.HEAR_REFEREE + lit.HEAR_TEAMMATE + lit.HEAR_OPPONENT
            + lit.HEAR_ONLINE_COACH + lit.SEE_GLOBAL + lit.COACH_HEAR + lit.COACH_OTHER
-           + lit.CHANGE_PLAYER_TYPE + lit.INIT + lit.PLAYER_TYPES)
+           + lit.CHANGE_PLAYER_TYPE + lit.INIT + PLAYER_TYPES_SEED_42)
 
 
 @pytest.mark.parametrize("line", LITERAL, ids=lambda line: line[:40])
@@ -57,8 +58,8 @@ def test_parsed_values():
                        "dir": 29, "dist_chg": 0.0, "dir_chg": -0.0, "body": 54, "head": 105,
                        "point": None, "action": None}
     assert math.copysign(1.0, see[28]["dir_chg"]) == -1.0  # "-0" stays -0.0
-    assert parse(lit.PLAYER_TYPES[1])["params"]["player_decay"] == 0.459309
-    assert parse(lit.PLAYER_TYPES[1])["params"]["id"] == 1
+    assert parse(PLAYER_TYPES_SEED_42[1])["params"]["player_decay"] == 0.459309
+    assert parse(PLAYER_TYPES_SEED_42[1])["params"]["id"] == 1
 
 
 def test_hear_forms_render_as_the_server_writes_them():
