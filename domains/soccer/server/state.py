@@ -71,6 +71,9 @@ TYPE_FIELDS = (
     "player_size", "kickable_margin", "kick_rand", "extra_stamina", "effort_max", "effort_min",
     "kick_power_rate", "foul_detect_probability", "catchable_area_l_stretch",
 )
+(T_SPEED_MAX, T_STAMINA_INC_MAX, T_DECAY, T_INERTIA_MOMENT, T_DASH_POWER_RATE, T_SIZE,
+ T_KICKABLE_MARGIN, T_KICK_RAND, T_EXTRA_STAMINA, T_EFFORT_MAX, T_EFFORT_MIN, T_KICK_POWER_RATE,
+ T_FOUL_DETECT_PROBABILITY, T_CATCH_STRETCH) = range(len(TYPE_FIELDS))
 
 
 def player_index(side: int, unum: int) -> int:
@@ -153,10 +156,11 @@ class GameState:
     view_quality: np.ndarray = field(default_factory=lambda: np.full(22, QUALITY_HIGH, dtype=np.int64))
     focus_dist: np.ndarray = field(default_factory=lambda: _zeros(22))
     focus_dir: np.ndarray = field(default_factory=lambda: _zeros(22))  # radians, relative to face
-    arm_target: np.ndarray = field(default_factory=lambda: _zeros(22, 2))  # absolute point
-    arm_pointing: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=bool))
-    arm_movable_at: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
-    arm_expires_at: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
+    #: the point the arm points at (absolute), as ``Arm::M_dest``
+    arm_target: np.ndarray = field(default_factory=lambda: _zeros(22, 2))
+    #: cycles since the last pointto (``Arm::M_timer``, aged every step; starts at
+    #: point_to_duration 20): pointing while ``< point_to_duration``, movable once ``>= point_to_ban``
+    arm_timer: np.ndarray = field(default_factory=lambda: np.full(22, 20, dtype=np.int64))
     #: attentionto target (player index) or -1
     attention: np.ndarray = field(default_factory=lambda: np.full(22, -1, dtype=np.int64))
 
@@ -169,10 +173,13 @@ class GameState:
     foul_cycles: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
     catch_ban: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
     goalie_moves: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
-    #: dash legs: (power, dir degrees) per leg, and whether each leg was commanded this cycle
+    #: legs (column 0 left, 1 right): dash (power, dir degrees) as normalised by ``Leg::dash``,
+    #: whether the leg got any command this cycle (``Leg::commandDone``: dash, turn, move,
+    #: tackle; a kick does not mark the legs), and whether that command was a dash
     leg_power: np.ndarray = field(default_factory=lambda: _zeros(22, 2))
     leg_dir: np.ndarray = field(default_factory=lambda: _zeros(22, 2))
     leg_set: np.ndarray = field(default_factory=lambda: _zeros(22, 2, dtype=bool))
+    leg_dash: np.ndarray = field(default_factory=lambda: _zeros(22, 2, dtype=bool))
 
     # --- discipline ------------------------------------------------------------------------------
     yellow: np.ndarray = field(default_factory=lambda: _zeros(22, dtype=np.int64))
