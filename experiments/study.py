@@ -266,7 +266,8 @@ class Study(BaseModel):
                 both = sorted(set(sel) & set(claim.for_each))
                 unknown = [f for f in claim.for_each if f not in self.factors]
                 if unknown:
-                    raise ValueError(f"{where}.for_each: unknown factor {unknown[0]!r}")
+                    raise ValueError(f"{where}.for_each: unknown factor {unknown[0]!r} "
+                                     f"(factors: {', '.join(self.factors) or 'none'})")
                 if both:
                     raise ValueError(f"{where}.{side}: factor {both[0]!r} is also in for_each")
                 if missing:
@@ -421,7 +422,7 @@ def parse_study(data: dict[str, Any], source: str = "<study>", base_dir: Path | 
     try:
         return Study.model_validate(data)
     except ValidationError as exc:
-        raise StudyError(f"study error: {source}: {format_validation_error(exc)}") from None
+        raise StudyError(f"study error: {source}: {format_validation_error(exc, model=Study)}") from None
 
 
 def load_study(path: str | Path) -> Study:

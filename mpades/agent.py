@@ -21,7 +21,19 @@ from typing import Any
 
 import numpy as np
 
+from mpades.canonical import NotJSONError, to_json
 from mpades.world import SimTime
+
+
+def action_error(actions: list[Any]) -> str:
+    """Why an agent whose cycle emitted ``actions`` (raw, in order) is lost, if one of
+    them is not JSON data: the same one line on every host.  ``""`` if all are."""
+    for raw in actions:
+        try:
+            to_json(raw, "ctx.act()")
+        except NotJSONError as exc:
+            return f"bad action: {exc}"
+    return ""
 
 
 @dataclass

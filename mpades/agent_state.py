@@ -72,7 +72,7 @@ class AgentState:
         "pending", "end_scheduled", "lost", "hist", "cpu_ns", "n_actions", "rejected",
         "dropped", "thinking", "c_serial", "c_start", "c_actions", "c_wakes", "c_total",
         "c_cpu", "c_error", "declared", "host", "host_kind", "group", "command", "agent_class",
-        "role", "params", "c_ready",
+        "role", "params", "c_ready", "c_traceback", "traceback", "first_reject", "returned",
     )
 
     def __init__(self, index: int, entry: AgentEntry, rng: np.random.Generator) -> None:
@@ -110,5 +110,9 @@ class AgentState:
         self.c_total = 0
         self.c_cpu = 0
         self.c_error: str | None = None
+        self.c_traceback: str | None = None
+        self.traceback: str | None = None  # of the crash that lost the agent
+        self.first_reject: tuple[int, str] | None = None  # (time, reason)
+        self.returned: str | None = None  # type of the first non-None value think returned
 
 

@@ -8,7 +8,6 @@ the event section of a trace -- so a trace can be verified by rehashing it.
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
 from typing import IO, Any
@@ -16,19 +15,71 @@ from typing import IO, Any
 import numpy as np
 
 
+class NotJSONError(TypeError):
+    """Data crossing a boundary (sensation, action, metric, snapshot, trace) is not JSON data.
+
+    ``str()`` is one line naming the call, where in the value, and the type.
+    """
+
+
+#: JSON data: these atoms, lists (tuples are written as lists) and dicts with str keys.
+#: numpy scalars and arrays are converted exactly (``.item()``, ``.tolist()``).
+JSON_ATOMS = frozenset({str, int, float, bool, type(None)})
+
+_HINT = ("JSON data is dict (str keys), list, str, int, float, bool or None; "
+         "numpy scalars and arrays are converted")
+
+
+def _path(path: tuple[Any, ...]) -> str:
+    return "".join(f"[{p!r}]" for p in path) or "the value"
+
+
+def _refuse(what: str, path: tuple[Any, ...], problem: str) -> NotJSONError:
+    where = f" at {_path(path)}" if path else ""
+    head = f"{what}: " if what else ""
+    return NotJSONError(f"{head}{problem}{where} is not JSON data ({_HINT})")
+
+
+def to_json(value: Any, what: str = "", _path_: tuple[Any, ...] = ()) -> Any:
+    """``value`` as plain JSON data, or :class:`NotJSONError` naming ``what`` and the type.
+
+    The one rule for everything that crosses a boundary, identical for every
+    host: numpy scalars become ``int``/``float``/``bool`` and arrays nested
+    lists (exactly, via ``.item()`` / ``.tolist()``); tuples become lists;
+    anything else that is not JSON data (sets, objects, non-str dict keys)
+    is refused.  Plain data is returned as is, without copying atoms.
+    """
+    t = type(value)
+    if t in JSON_ATOMS:
+        return value
+    if t is dict:
+        out = {}
+        for k, x in value.items():
+            if type(k) is not str:
+                raise _refuse(what, _path_, f"dict key {k!r} ({type(k).__name__})")
+            out[k] = x if type(x) in JSON_ATOMS else to_json(x, what, (*_path_, k))
+        return out
+    if t is list or t is tuple:
+        return [x if type(x) in JSON_ATOMS else to_json(x, what, (*_path_, i))
+                for i, x in enumerate(value)]
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "biuf":
+            return value.tolist()
+        return to_json(value.tolist(), what, _path_)
+    if isinstance(value, (np.bool_, np.integer, np.floating)):
+        return value.item()
+    if isinstance(value, str):  # str subclasses (enum.StrEnum) as their text
+        return str(value)
+    raise _refuse(what, _path_, f"{type(value).__module__}.{type(value).__qualname__}"
+                  if type(value).__module__ != "builtins" else type(value).__name__)
+
+
 def _default(obj: Any) -> Any:
-    if isinstance(obj, np.generic):
+    if isinstance(obj, (np.bool_, np.integer, np.floating)):
         return obj.item()
     if isinstance(obj, np.ndarray):
-        return obj.tolist()
-    if isinstance(obj, (set, frozenset)):
-        return sorted(obj)
-    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        return dataclasses.asdict(obj)
-    dump = getattr(obj, "model_dump", None)  # pydantic models
-    if callable(dump):
-        return dump(mode="json")
-    raise TypeError(f"{type(obj).__name__} is not JSON data")
+        return to_json(obj)
+    raise _refuse("", (), type(obj).__name__)
 
 
 _ENCODER = json.JSONEncoder(sort_keys=True, separators=(",", ":"), default=_default)
@@ -37,7 +88,10 @@ _encode_str = json.encoder.encode_basestring_ascii  # what the encoder itself us
 
 
 def encode(obj: Any) -> str:
-    """Canonical compact JSON of ``obj`` (sorted keys; numpy and dataclasses allowed)."""
+    """Canonical compact JSON of ``obj`` (sorted keys; numpy converted as :func:`to_json` does).
+
+    Raises :class:`NotJSONError` for anything else that is not JSON data.
+    """
     t = type(obj)
     if t is int:  # the common small payloads, without building an encoder
         return int.__repr__(obj)

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from mpades.cli import UserError
+from mpades.tracebacks import user_frame
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,6 +22,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--trace", action="store_true", default=None, help="write trace.jsonl")
     p.add_argument("--end-time", type=int, help="end time in ticks (overrides the config)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--debug", action="store_true",
+                   help="on a failure, print the full traceback (kernel frames too)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("domains", help="list installed domains")
@@ -59,7 +62,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _print_json(data: Any) -> None:
-    print(json.dumps(data, indent=2, sort_keys=True, default=str))
+    print(json.dumps(data, indent=2, sort_keys=True))
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -72,6 +75,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise UserError(f"--seed must be >= 0, got {args.seed}")
     if args.end_time is not None and args.end_time < 0:
         raise UserError(f"--end-time must be >= 0, got {args.end_time}")
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
     try:
         config = load_config(args.config)
         overrides: dict[str, Any] = {}
@@ -84,15 +88,25 @@ def cmd_run(args: argparse.Namespace) -> int:
         if overrides:
             config = parse_config({**config.model_dump(exclude_unset=True), **overrides},
                                   args.config)
-        out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
         summary = run(config, out, source=args.config)
-    except (ConfigError, ReplayError) as exc:
+    except ConfigError as exc:
+        if args.json:  # every error, machine-readable, on stdout; the lines on stderr
+            _print_json({"status": "config error", "error": str(exc), "errors": exc.errors})
+        raise UserError(str(exc)) from None
+    except ReplayError as exc:
         raise UserError(str(exc)) from None
     except Exception as exc:  # a bug in a world or agent: show it, keep what was written
-        traceback.print_exc()
-        print(f"mpades run: failed: {type(exc).__name__}: {exc} (summary and trace so far in "
-              f"{out})", file=sys.stderr)
+        if args.debug:
+            traceback.print_exc()
+        print(f"mpades run: failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+        at = user_frame(exc)
+        if at:
+            print(f"  at {at}", file=sys.stderr)
+        hint = "" if args.debug else "; --debug shows the full traceback"
+        print(f"  summary and trace so far in {out}{hint}", file=sys.stderr)
         return 1
+    for line in summary["notes"]:
+        print(line, file=sys.stderr)
     if args.json:
         _print_json(summary)
         return 0
@@ -105,6 +119,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if summary["lost"]:
         for agent, reason in summary["lost"].items():
             print(f"lost     {agent}: {reason}")
+            tb = summary["think"][agent].get("traceback")
+            if tb:
+                print("         " + tb.replace("\n", "\n         "))
     render_think_table(summary)
     return 0
 
@@ -179,15 +196,26 @@ def _load_summary(path: str) -> dict[str, Any]:
         raise UserError(f"{p}: cannot read: {exc.strerror}") from None
     except json.JSONDecodeError as exc:
         raise UserError(f"{p}: not JSON: {exc.msg} at line {exc.lineno}") from None
+    if isinstance(data, dict) and data.get("status") == "error" and "think" not in data:
+        raise RunFailed(f"FAILED run {data.get('error')}; {data.get('events', 0)} events to "
+                        f"t={data.get('sim_time', 0)}, no think-time profile ({p})")
     if not isinstance(data, dict) or "think" not in data:
         raise UserError(f"{p}: not an mpades run summary (no 'think' section)")
     return data
 
 
+class RunFailed(Exception):
+    """The run asked about failed: it has no results to show (exit code 1)."""
+
+
 def cmd_profile(args: argparse.Namespace) -> int:
     from mpades.profile_view import plot_histograms, profile_rows, render_think_table
 
-    summary = _load_summary(args.run_dir)
+    try:
+        summary = _load_summary(args.run_dir)
+    except RunFailed as exc:
+        print(exc, file=sys.stderr)
+        return 1
     if args.plot:
         plot_histograms(summary, args.plot)
     if args.json:

@@ -38,7 +38,15 @@ from mpades.plugins import PluginError, load_domain, load_object
 
 
 class ConfigError(ValueError):
-    """A bad run configuration; ``str()`` is a one-line message naming the field."""
+    """A bad run configuration; ``str()`` names each wrong field, one line per error.
+
+    ``errors`` lists them as ``{"loc": "agents[0].think.mode", "msg": ...}``
+    (empty when the error is not about one field).
+    """
+
+    def __init__(self, message: str, errors: list[dict[str, str]] | None = None) -> None:
+        super().__init__(message)
+        self.errors = errors or []
 
 
 class ThinkSpec(BaseModel):
@@ -136,16 +144,79 @@ def _loc(loc: tuple[Any, ...]) -> str:
     return out
 
 
-def format_validation_error(exc: ValidationError, prefix: str = "") -> str:
-    """One line: the first error's field path and message (and how many more)."""
-    errors = exc.errors()
-    first = errors[0]
-    loc = _loc(tuple(first["loc"]))
-    if prefix:
-        loc = f"{prefix}.{loc}" if loc else prefix
-    msg = first["msg"].removeprefix("Value error, ")
-    more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
-    return f"{loc}: {msg}{more}" if loc else f"{msg}{more}"
+#: At most this many errors are listed; the rest are counted.
+MAX_ERRORS = 6
+
+
+def validation_errors(exc: ValidationError, prefix: str = "",
+                      model: type[BaseModel] | None = None) -> list[dict[str, str]]:
+    """Every error as ``{"loc", "msg"}``, unknown (extra) fields first.
+
+    An unknown field gets a suggestion when ``model`` has a field of a similar
+    name (``end_tme`` -> ``end_time``), so the real cause of a follow-on
+    "Field required" is in the first line.
+    """
+    out = []
+    for err in exc.errors():
+        loc = _loc(tuple(err["loc"]))
+        if prefix:
+            loc = f"{prefix}.{loc}" if loc else prefix
+        msg = err["msg"].removeprefix("Value error, ")
+        if err["type"] == "extra_forbidden":
+            msg += _suggest(model, tuple(err["loc"]))
+        out.append({"loc": loc, "msg": msg, "extra": err["type"] == "extra_forbidden"})
+    out.sort(key=lambda e: not e["extra"])  # stable: otherwise in pydantic's order
+    return [{"loc": e["loc"], "msg": e["msg"]} for e in out]
+
+
+def _suggest(model: type[BaseModel] | None, loc: tuple[Any, ...]) -> str:
+    """`` (did you mean 'x'?)`` for an unknown field ``loc`` of ``model``, or ``""``."""
+    import difflib
+
+    node: Any = model
+    for part in loc[:-1]:
+        if isinstance(part, int) or node is None:
+            continue
+        field = getattr(node, "model_fields", {}).get(part)
+        node = _model_of(field.annotation) if field is not None else None
+    fields = list(getattr(node, "model_fields", {}) or {})
+    close = difflib.get_close_matches(str(loc[-1]), fields, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _model_of(annotation: Any) -> type[BaseModel] | None:
+    """The pydantic model inside ``annotation`` (``Model``, ``list[Model]``, ``Model | None``)."""
+    import typing
+
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in typing.get_args(annotation):
+        found = _model_of(arg)
+        if found is not None:
+            return found
+    return None
+
+
+def format_errors(errors: list[dict[str, str]]) -> str:
+    """Errors as text: one on one line, several as an indented list (a few at most)."""
+    lines = [f"{e['loc']}: {e['msg']}" if e["loc"] else e["msg"] for e in errors]
+    if len(lines) == 1:
+        return lines[0]
+    shown = lines[:MAX_ERRORS]
+    more = f"\n  (+{len(lines) - len(shown)} more)" if len(lines) > len(shown) else ""
+    return f"{len(lines)} errors:\n  " + "\n  ".join(shown) + more
+
+
+def format_validation_error(exc: ValidationError, prefix: str = "",
+                            model: type[BaseModel] | None = None) -> str:
+    """Every error of ``exc`` (unknown fields first), each naming its field."""
+    return format_errors(validation_errors(exc, prefix, model))
+
+
+def _config_error(source: str, exc: ValidationError, prefix: str = "",
+                  model: type[BaseModel] | None = None) -> ConfigError:
+    errors = validation_errors(exc, prefix, model)
+    return ConfigError(f"config error: {source}: {format_errors(errors)}", errors)
 
 
 def parse_config(data: dict[str, Any], source: str = "<config>") -> RunConfig:
@@ -153,7 +224,7 @@ def parse_config(data: dict[str, Any], source: str = "<config>") -> RunConfig:
     try:
         return RunConfig.model_validate(data)
     except ValidationError as exc:
-        raise ConfigError(f"config error: {source}: {format_validation_error(exc)}") from None
+        raise _config_error(source, exc, model=RunConfig) from None
 
 
 def load_config(path: str | Path) -> RunConfig:
@@ -182,9 +253,7 @@ def resolve_world(config: RunConfig, source: str = "<config>") -> tuple[type, di
     try:
         params = params_model.model_validate(config.world)
     except ValidationError as exc:
-        raise ConfigError(
-            f"config error: {source}: {format_validation_error(exc, 'world')}"
-        ) from None
+        raise _config_error(source, exc, "world", params_model) from None
     return world_cls, params.model_dump()
 
 

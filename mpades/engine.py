@@ -26,12 +26,13 @@ from typing import Any
 
 import numpy as np
 
-from mpades.agent import AgentSetup
+from mpades.agent import AgentSetup, action_error
 from mpades.agent_state import HOST_KINDS, PENDING_POLICIES, AgentEntry, AgentState, Periodic
-from mpades.canonical import Recorder, encode
+from mpades.canonical import JSON_ATOMS, NotJSONError, Recorder, encode, to_json
 from mpades.events import RANK_BITS, EventQueue, make_key
 from mpades.hosts import HostOptions
 from mpades.think import ReplayError
+from mpades.tracebacks import short_traceback
 from mpades.world import ActionError, AgentInfo, SimTime, WorldModel, validate_latencies
 
 RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(6)
@@ -321,6 +322,8 @@ class Engine:
                 s = sense(rt.name, t)
                 if s is None:
                     continue
+                if type(s) not in JSON_ATOMS:  # every host gets the same plain data
+                    s = self._plain(s, f"sense({rt.name!r}, {t})")
                 n += 1
                 if buf is not None:
                     buf.append(f'[{t},"sense",{rt.jname},{encode(s)}]')
@@ -330,6 +333,14 @@ class Engine:
         self.events += n
         if rec is not None:
             rec.maybe_flush()
+
+    def _plain(self, value: Any, call: str) -> Any:
+        """``value`` as JSON data (:func:`~mpades.canonical.to_json`), or a one-line
+        :class:`NotJSONError` naming the world and the call."""
+        try:
+            return to_json(value)
+        except NotJSONError:
+            return to_json(value, f"world {type(self.world).__name__}: {call}")
 
     def _do_deliver(self, t: int, batch: list[tuple[AgentState, Any, int]]) -> None:
         start = self._start
@@ -397,18 +408,21 @@ class Engine:
         clock = rt.clock
         try:
             if rt.declared:  # fixed + spent: no clock calls needed
-                rt.agent.think(ctx, s)
+                ret = rt.agent.think(ctx, s)
                 rt.c_total = ctx.fixed + ctx.spent
                 rt.c_cpu = 0
             else:
                 clock.begin()
-                rt.agent.think(ctx, s)
+                ret = rt.agent.think(ctx, s)
                 rt.c_total, rt.c_cpu = clock.end()
             rt.c_error = None
+            if ret is not None and rt.returned is None:  # a Gym habit: actions go via ctx.act
+                rt.returned = type(ret).__name__
         except ReplayError:
             raise
         except Exception as exc:  # an agent's crash loses the agent, not the run
             rt.c_error = f"crashed: {type(exc).__name__}: {exc}"
+            rt.c_traceback = short_traceback(exc)
 
     def _apply_due(self, deadline: int) -> None:
         apply = self._apply
@@ -424,7 +438,14 @@ class Engine:
             rt.host.collect(rt)
         rt.thinking = False
         rec = self.recorder
+        if rt.c_error is None and rt.c_actions:
+            try:  # actions are JSON data, as they are from every host
+                rt.c_actions = [(off, raw if type(raw) in JSON_ATOMS else to_json(raw))
+                                for off, raw in rt.c_actions]
+            except NotJSONError:
+                rt.c_error = action_error([raw for _, raw in rt.c_actions])
         if rt.c_error is not None:
+            rt.traceback = rt.c_traceback
             self._lose(rt, rt.c_error)
             return
         self.events += 1
@@ -454,6 +475,8 @@ class Engine:
                     action = parse(name, raw)
                 except ActionError as exc:
                     rt.rejected += 1
+                    if rt.first_reject is None:
+                        rt.first_reject = (start + off, str(exc))
                     self.events += 1
                     if rec is not None:
                         rec.add(f'[{start + off},"reject",{rt.jname},{encode(str(exc))}]')
@@ -510,6 +533,10 @@ class Engine:
                 dropped=rt.dropped,
                 cpu_s=rt.cpu_ns / 1e9,
                 lost=rt.lost,
+                first_reject=(None if rt.first_reject is None else
+                              {"t": rt.first_reject[0], "reason": rt.first_reject[1]}),
+                think_returned=rt.returned,
+                traceback=rt.traceback,
             )
             out[rt.name] = st
         return out

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import mpades
-from mpades.canonical import Recorder
+from mpades.canonical import Recorder, to_json
 from mpades.config import ConfigError, RunConfig, ThinkSpec, resolve_agent_type, resolve_world
 from mpades.engine import AgentEntry, Engine
 from mpades.hosts import HostOptions
@@ -29,6 +29,7 @@ from mpades.trace import (
     write_footer,
     write_header,
 )
+from mpades.tracebacks import short_traceback, user_frame
 from mpades.world import WorldModel
 
 SUMMARY_FILE = "summary.json"
@@ -106,8 +107,46 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
 
 def _atomic_write_json(path: Path, data: Any) -> None:
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str) + "\n")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
     os.replace(tmp, path)
+
+
+#: A measured agent whose cycles mostly round to one tick gets a note in the summary.
+SUB_TICK_SHARE = 0.5
+
+
+def run_notes(summary: dict[str, Any], cpu_scales: dict[str, float]) -> list[str]:
+    """Warnings and notes about a finished run, one line each, for the summary and the CLI.
+
+    Agents whose every action was rejected (count and first reason), agents
+    whose ``think`` returned a value (actions go through ``ctx.act``), and
+    measured agents whose think time is below one tick in most cycles (it is
+    then counted as one tick whatever it was: see docs/think-time.md).
+    """
+    tick = summary["tick_seconds"]
+    out = []
+    for name, st in summary["think"].items():
+        if st["rejected"]:
+            first = st["first_reject"]
+            share = ("all " if st["rejected"] == st["actions"] else "") + str(st["rejected"])
+            out.append(f"warning: agent {name!r}: {share} of {st['actions']} actions rejected; "
+                       f"first at t={first['t']}: {first['reason']}")
+        if st["think_returned"]:
+            out.append(f"warning: agent {name!r}: think() returned a {st['think_returned']}; "
+                       "the return value is ignored: send actions with ctx.act(action)")
+        cycles = st["cycles"]
+        if st["mode"] == "measured" and cycles:
+            hist = st["histogram"]
+            short = hist.get("0", 0) + hist.get("1", 0)
+            if short > SUB_TICK_SHARE * cycles:
+                scale = cpu_scales.get(name, 1.0)
+                mean_us = st["cpu_s"] / cycles * 1e6
+                out.append(
+                    f"note: agent {name!r}: measured think time is at most one tick in "
+                    f"{100 * short / cycles:.0f} % of cycles (mean {mean_us:.3g} us CPU x "
+                    f"cpu_scale {scale:g}, tick {tick * 1000:g} ms), so it barely varies; "
+                    "raise cpu_scale or shorten tick_seconds (docs/think-time.md)")
+    return out
 
 
 def run(
@@ -156,9 +195,13 @@ def run(
             stats = engine.run()
         finally:
             engine.close()
+        world_name = type(prepared.world).__name__
+        metrics = to_json(prepared.world.metrics(), f"world {world_name}: metrics()")
     except BaseException as exc:
         summary.update(status="error", error=f"{type(exc).__name__}: {exc}",
                        events=engine.events, sim_time=engine.now)
+        if not isinstance(exc, (KeyboardInterrupt, SystemExit)):
+            summary.update(error_at=user_frame(exc), traceback=short_traceback(exc))
         if trace_file is not None:
             assert recorder is not None
             recorder.flush()
@@ -167,7 +210,6 @@ def run(
         if out is not None:
             _atomic_write_json(out / SUMMARY_FILE, summary)
         raise
-    metrics = prepared.world.metrics()
     think = engine.think_stats()
     for st in think.values():
         st["share"] = st["total_ticks"] / stats.sim_time if stats.sim_time else 0.0
@@ -183,9 +225,12 @@ def run(
         think=think,
         lost=stats.lost,
     )
+    scales = {a.name: a.clock.cpu_scale for a in prepared.agents if a.clock.mode == "measured"}
+    summary["notes"] = run_notes(summary, scales)
     if trace_file is not None:
         write_footer(trace_file, {k: summary[k] for k in (
-            "status", "digest", "events", "sim_time", "stopped_by", "metrics", "think", "lost")})
+            "status", "digest", "events", "sim_time", "stopped_by", "metrics", "think", "lost",
+            "notes")})
         trace_file.close()
     if out is not None:
         _atomic_write_json(out / SUMMARY_FILE, summary)

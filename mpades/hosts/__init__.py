@@ -57,8 +57,11 @@ class Host(Protocol):
 
 
 def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes: list[int],
-                 cpu_ns: int, spent: int) -> None:
-    """Convert a remote cycle's raw amounts to ticks with ``rt``'s clock and store them."""
+                 cpu_ns: int, spent: int, returned: Any = None) -> None:
+    """Convert a remote cycle's raw amounts to ticks with ``rt``'s clock and store them.
+
+    ``returned`` is the type name of a non-None value ``think`` returned (if any).
+    """
     clock = rt.clock
     if isinstance(clock, ReplayClock):
         rec = clock.replay_cycle(len(raw_actions))
@@ -71,11 +74,15 @@ def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes:
     rt.c_cpu = cpu_ns
     rt.c_error = None
     rt.c_ready = True
+    if isinstance(returned, str) and rt.returned is None:
+        rt.returned = returned
 
 
-def store_error(rt: AgentState, reason: str) -> None:
-    """Record that ``rt``'s current cycle failed: the agent will be lost with ``reason``."""
+def store_error(rt: AgentState, reason: str, traceback: Any = None) -> None:
+    """Record that ``rt``'s current cycle failed: the agent will be lost with ``reason``
+    (``traceback``: the agent's own, as text, when it crashed)."""
     rt.c_error = reason
+    rt.c_traceback = traceback if isinstance(traceback, str) else None
     rt.c_ready = True
 
 

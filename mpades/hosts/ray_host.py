@@ -127,7 +127,7 @@ class RayHost:
             store_error(rt, self.dead[key])
             return
         if msg["type"] == "error":
-            store_error(rt, str(msg["message"]))
+            store_error(rt, str(msg["message"]), msg.get("traceback"))
             return
         try:
             actions = validate_done(msg)
@@ -135,7 +135,7 @@ class RayHost:
             self._kill(key, f"protocol error: {exc}")
             store_error(rt, self.dead[key])
             return
-        store_result(rt, actions, msg["wakes"], msg["cpu_ns"], msg["spent"])
+        store_result(rt, actions, msg["wakes"], msg["cpu_ns"], msg["spent"], msg.get("returned"))
 
     def close(self) -> None:
         """Kill the actors; shut Ray down if this host started it."""

@@ -156,9 +156,10 @@ class SubprocessHost:
         if msg is None:
             store_error(rt, g.dead or "lost")
         elif msg["type"] == "error":
-            store_error(rt, str(msg["message"]))
+            store_error(rt, str(msg["message"]), msg.get("traceback"))
         else:
-            store_result(rt, msg["_actions"], msg["wakes"], msg["cpu_ns"], msg["spent"])
+            store_result(rt, msg["_actions"], msg["wakes"], msg["cpu_ns"], msg["spent"],
+                         msg.get("returned"))
 
     # ---- plumbing ------------------------------------------------------------
 

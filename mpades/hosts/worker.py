@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from mpades.agent import AgentSetup, ThinkContext
+from mpades.agent import AgentSetup, ThinkContext, action_error
+from mpades.canonical import NotJSONError, to_json
 from mpades.hosts.protocol import (
     DEFAULT_MAX_MESSAGE,
     PROTOCOL_VERSION,
@@ -25,6 +26,7 @@ from mpades.hosts.protocol import (
 )
 from mpades.plugins import load_object
 from mpades.think import DeclaredClock, MeasuredClock, ThinkClock
+from mpades.tracebacks import short_traceback
 
 
 class RemoteThinkContext(ThinkContext):
@@ -87,13 +89,22 @@ class AgentGroup:
         clock.begin()
         ctx.t0 = time.thread_time_ns()
         try:
-            self.agents[name].think(ctx, msg["sensation"])
+            ret = self.agents[name].think(ctx, msg["sensation"])
         except Exception as exc:  # reported; the engine loses the agent
             return {"type": "error", "agent": name, "cycle": msg["cycle"],
-                    "message": f"crashed: {type(exc).__name__}: {exc}"}
+                    "message": f"crashed: {type(exc).__name__}: {exc}",
+                    "traceback": short_traceback(exc)}
         cpu = time.thread_time_ns() - ctx.t0
-        return {"type": "done", "agent": name, "cycle": msg["cycle"], "actions": ctx.raw_actions,
+        try:  # actions are converted exactly as the engine converts in-process ones
+            actions = [[c, s, to_json(raw)] for c, s, raw in ctx.raw_actions]
+        except NotJSONError:
+            return {"type": "error", "agent": name, "cycle": msg["cycle"],
+                    "message": action_error([a[2] for a in ctx.raw_actions])}
+        done = {"type": "done", "agent": name, "cycle": msg["cycle"], "actions": actions,
                 "wakes": [int(w) for w in ctx.wakes], "cpu_ns": cpu, "spent": ctx.spent}
+        if ret is not None:
+            done["returned"] = type(ret).__name__
+        return done
 
 
 def _read_exact(fd: int, n: int) -> bytes | None:

@@ -42,7 +42,7 @@ def test_bad_factor_paths_fail_before_anything_runs(tmp_path: Path) -> None:
     assert proc.returncode == 2
     assert proc.stderr.strip().splitlines()[-1] == (
         f"mpades experiment: error: config error: {study} [period=fast]: "
-        "world.perod: Extra inputs are not permitted")
+        "world.perod: Extra inputs are not permitted (did you mean 'period'?)")
     assert not db.exists()
     assert mpades("experiment", "plan", str(study)).returncode == 2
 

@@ -102,7 +102,7 @@ def test_every_planned_config_builds() -> None:
 
 @pytest.mark.parametrize(("factors", "needle"), [
     ({"period": {"p5": {"world.perod": 5}}},
-     "[period=p5]: world.perod: Extra inputs are not permitted"),
+     "[period=p5]: world.perod: Extra inputs are not permitted (did you mean 'period'?)"),
     ({"period": {"p5": {"world.period": 0}}},
      "[period=p5]: world.period: Input should be greater than or equal to 1"),
     ({"period": {"p5": {"world.period": "often"}}}, "[period=p5]: world.period: Input should be"),

@@ -88,6 +88,7 @@ def _claim(**fields: object) -> list[dict]:
     ({"a": "period"}, "'period' should be 'factor=level'"),
     ({"a": ""}, "factor 'period' needs a level (or list it in for_each)"),
     ({"for_each": ["period"]}, "factor 'period' is also in for_each"),
+    ({"for_each": ["speed"]}, "(C1).for_each: unknown factor 'speed' (factors: period)"),
     ({"test": "bootstrap", "alpha": 0.01}, "'alpha' applies to test = \"welch\""),
     ({"confidence": 0.9}, "'confidence' applies to test = \"bootstrap\""),
     ({"test": "anova"}, "claims[0].test: Input should be 'welch' or 'bootstrap'"),

@@ -176,3 +176,28 @@ def test_a_run_that_fails_midway_keeps_its_trace_and_summary(tmp_path, capsys):
     assert summary["events"] > 0
     assert main(["trace", "verify", str(tmp_path / "o")]) == 1
     assert "FAILED run RuntimeError: world broke at 54" in capsys.readouterr().err
+
+
+def test_a_typo_shows_every_error_unknown_fields_first(tmp_path, capsys):
+    cfg = write(tmp_path, GOOD.replace("end_time = 200", "end_tme = 200")
+                .replace('mode = "declared"', 'mode = "guess"'))
+    assert main(["run", str(cfg), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert err == [
+        f"mpades run: error: config error: {cfg}: 3 errors:",
+        "  end_tme: Extra inputs are not permitted (did you mean 'end_time'?)",
+        "  end_time: Field required",
+        "  agents[0].think.mode: Input should be 'declared', 'measured' or 'replay'",
+    ]
+    assert not (tmp_path / "out").exists()
+
+
+def test_json_lists_every_config_error(tmp_path, capsys):
+    cfg = write(tmp_path, GOOD.replace("end_time = 200", "end_tme = 200"))
+    assert main(["run", str(cfg), "--json"]) == 2
+    data = json.loads(capsys.readouterr().out)
+    assert data["errors"] == [
+        {"loc": "end_tme", "msg": "Extra inputs are not permitted (did you mean 'end_time'?)"},
+        {"loc": "end_time", "msg": "Field required"},
+    ]
+    assert data["status"] == "config error"

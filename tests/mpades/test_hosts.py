@@ -150,7 +150,7 @@ def test_think_past_the_wall_clock_budget_loses_the_agent():
 
 def test_action_that_is_not_json_loses_the_agent():
     summary = run(config(_faulty("garbage")))
-    _assert_run_went_on(summary, "protocol error: action is not JSON data")
+    _assert_run_went_on(summary, "bad action: ctx.act(): object is not JSON data")
 
 
 @pytest.mark.parametrize("mode, reason", [
