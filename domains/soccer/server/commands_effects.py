@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from domains.soccer.params import ServerParams
+from domains.soccer.server.angles import normalize
 from domains.soccer.server.field import PlayMode
 from domains.soccer.server.state import (
     BALL,
@@ -35,7 +36,6 @@ from domains.soccer.server.state import (
     CATCH_FAULT,
     KICK,
     KICK_FAULT,
-    N_PLAYERS,
     SIDES,
     T_CATCH_STRETCH,
     T_INERTIA_MOMENT,
@@ -120,17 +120,6 @@ def _rotate(x: float, y: float, angle: float) -> tuple[float, float]:
     return x * c - y * s, x * s + y * c
 
 
-def normalize_angle(angle: float) -> float:
-    """The server's ``normalize_angle`` (radians into [-pi, pi])."""
-    if abs(angle) > 2 * math.pi:
-        angle = math.fmod(angle, 2 * math.pi)
-    if angle < -math.pi:
-        angle += 2 * math.pi
-    if angle > math.pi:
-        angle -= 2 * math.pi
-    return angle
-
-
 class CommandEffects:
     """Command effects of :class:`~domains.soccer.server.physics.Physics` (see the module docstring)."""
 
@@ -194,7 +183,7 @@ class CommandEffects:
         randp = float(self.player_randp[i])
         noise = 1.0 + float(self.rng.uniform(-randp, randp))
         speed = math.hypot(s.vel[i, 0], s.vel[i, 1])
-        s.body[i] = normalize_angle(s.body_committed[i] + noise * m / (1.0 + s.ptype[i, T_INERTIA_MOMENT] * speed))
+        s.body[i] = normalize(s.body_committed[i] + noise * m / (1.0 + s.ptype[i, T_INERTIA_MOMENT] * speed))
         s.counts[i, C_TURN] += 1
 
     def turn_neck(self, i: int, moment: float) -> None:
@@ -235,7 +224,7 @@ class CommandEffects:
             return False
         t = s.ptype[i]
         body = s.body_committed[i]
-        dir_diff = abs(normalize_angle(math.atan2(ry, rx) - body))
+        dir_diff = abs(normalize(math.atan2(ry, rx) - body))
         dist_ball = math.hypot(rx, ry) - t[T_SIZE] - p.ball_size
         margin = t[T_KICKABLE_MARGIN]
         eff = power * t[T_KICK_POWER_RATE] * (1.0 - 0.25 * dir_diff / math.pi - 0.25 * dist_ball / margin)
@@ -251,7 +240,7 @@ class CommandEffects:
         s.ball_catcher = -1
         s.acc[BALL, 0] += ax
         s.acc[BALL, 1] += ay
-        self.hooks.kick_taken(i)
+        self.hooks.kick_taken(i, math.hypot(ax, ay))
         s.counts[i, C_KICK] += 1
         return True
 
@@ -311,10 +300,11 @@ class CommandEffects:
         max_rand = kick_rand * p.tackle_rand_factor * 1.0 * (pos_rate + speed_rate)
         r = float(self.rng.uniform(0.0, max_rand))
         th = float(self.rng.uniform(-math.pi, math.pi))
+        ax, ay = ax + r * math.cos(th), ay + r * math.sin(th)
         s.ball_catcher = -1
-        s.acc[BALL, 0] += ax + r * math.cos(th)
-        s.acc[BALL, 1] += ay + r * math.sin(th)
-        self.hooks.tackle_taken(i, foul)
+        s.acc[BALL, 0] += ax
+        s.acc[BALL, 1] += ay
+        self.hooks.tackle_taken(i, foul, math.hypot(ax, ay))
         return True
 
     def _opponent_can_kick(self, i: int) -> bool:
@@ -427,13 +417,3 @@ class CommandEffects:
         s.counts[i, C_POINTTO] += 1
         return True
 
-
-def arm_cycles(params: ServerParams, state: GameState) -> tuple[np.ndarray, np.ndarray]:
-    """Per player, (cycles till the arm is movable, cycles till pointing expires) as sense_body shows.
-
-    Pointing means ``expires > 0``.
-    """
-    timer = state.arm_timer
-    movable = np.maximum(0, params.point_to_ban - timer)
-    expires = np.where(timer < params.point_to_duration, params.point_to_duration - timer, 0)
-    return movable[:N_PLAYERS], expires[:N_PLAYERS]

@@ -34,7 +34,8 @@ from typing import Protocol
 import numpy as np
 
 from domains.soccer.params import ServerParams
-from domains.soccer.server.commands_effects import CommandEffects, normalize_angle
+from domains.soccer.server.angles import normalize
+from domains.soccer.server.commands_effects import CommandEffects
 from domains.soccer.server.field import EPS, GOAL_POST_RADIUS, PITCH_HALF_LENGTH, PlayMode
 from domains.soccer.server.posts import post_move
 from domains.soccer.server.state import (
@@ -80,16 +81,17 @@ class TouchHooks(Protocol):
 
     ``i`` is the player index.  ``ball_touched`` comes from ball–player
     collisions and before ``ball_caught``/``ball_punched``; ``kick_taken``
-    after the kick's acceleration is on the ball; ``failed_kick`` for a kick
-    outside the kickable area (not for kicks refused by the play mode);
-    ``tackle_taken``/``failed_tackle`` with whether the tackle counted as an
-    intentional foul.
+    after the kick's acceleration is on the ball, with its magnitude
+    ``accel_r`` (noise included, before the 2.7 cap, as the server passes it);
+    ``failed_kick`` for a kick outside the kickable area (not for kicks
+    refused by the play mode); ``tackle_taken``/``failed_tackle`` with
+    whether the tackle counted as an intentional foul.
     """
 
     def ball_touched(self, i: int) -> None: ...
-    def kick_taken(self, i: int) -> None: ...
+    def kick_taken(self, i: int, accel_r: float) -> None: ...
     def failed_kick(self, i: int) -> None: ...
-    def tackle_taken(self, i: int, foul: bool) -> None: ...
+    def tackle_taken(self, i: int, foul: bool, accel_r: float) -> None: ...
     def failed_tackle(self, i: int, foul: bool) -> None: ...
     def ball_caught(self, i: int) -> None: ...
     def ball_punched(self, i: int) -> None: ...
@@ -101,13 +103,13 @@ class NullHooks:
     def ball_touched(self, i: int) -> None:
         pass
 
-    def kick_taken(self, i: int) -> None:
+    def kick_taken(self, i: int, accel_r: float) -> None:
         pass
 
     def failed_kick(self, i: int) -> None:
         pass
 
-    def tackle_taken(self, i: int, foul: bool) -> None:
+    def tackle_taken(self, i: int, foul: bool, accel_r: float) -> None:
         pass
 
     def failed_tackle(self, i: int, foul: bool) -> None:
@@ -233,7 +235,7 @@ class Physics(CommandEffects):
                 omega = along / (2.0 * t[i, T_SIZE])
                 randp = float(self.player_randp[i])
                 noise = float(self.rng.uniform(-randp, randp))
-                s.body[i] = normalize_angle(float(s.body_committed[i]) + (1.0 + noise) * omega)
+                s.body[i] = normalize(float(s.body_committed[i]) + (1.0 + noise) * omega)
         np.copyto(s.stamina, np.maximum(0.0, s.stamina - consumed), where=act)
 
     def _z(self, arr: np.ndarray) -> np.ndarray:
@@ -339,7 +341,7 @@ class Physics(CommandEffects):
             s.pos[:N_PLAYERS][~on] = parked_pos
             s.vel[:N_PLAYERS][~on] = parked_vel
 
-        self.collisions()
+        self._collide()
         if s.ball_catcher >= 0:
             c = s.ball_catcher
             zpos[BALL] = zpos[c] + (self._size[c] + p.ball_size) * np.exp(1j * s.body_committed[c])
@@ -347,14 +349,13 @@ class Physics(CommandEffects):
     def _near_post(self, pos: np.ndarray, speed: np.ndarray) -> np.ndarray | None:
         """Indices of objects that may touch a goal post this cycle (a cheap, conservative test)."""
         px = PITCH_HALF_LENGTH - GOAL_POST_RADIUS
+        ax = np.abs(pos[:, 0])
+        if ax.max() < px - (speed.max() + GOAL_POST_RADIUS + 1.0 + 1.0e-6):
+            return None  # nobody within reach of a goal line (sizes are below 1 m)
         reach = speed + (GOAL_POST_RADIUS + 1.0e-6) + self._size
-        near = np.abs(np.abs(pos[:, 0]) - px) <= reach
-        if not near.any():
-            return None
         py = self.params.goal_width * 0.5 + GOAL_POST_RADIUS
-        k = np.flatnonzero(near)
-        close = np.hypot(np.abs(pos[k, 0]) - px, np.abs(pos[k, 1]) - py) <= reach[k]
-        return k[close] if close.any() else None
+        close = np.hypot(ax - px, np.abs(pos[:, 1]) - py) <= reach
+        return np.flatnonzero(close) if close.any() else None
 
     def collisions(self) -> None:
         """``Stadium::collisions``: separate overlapping ball–player and player–player pairs.
@@ -367,8 +368,11 @@ class Physics(CommandEffects):
         is pushed off the ball.  Every object that collided ends with
         ``vel *= -0.1``.
         """
-        s = self.state
         self._refresh_constants()
+        self._collide()
+
+    def _collide(self) -> None:
+        s = self.state
         size = self._size
         zpos = self._z(s.pos)
         players = zpos[:N_PLAYERS]
@@ -481,11 +485,14 @@ class Physics(CommandEffects):
         e_max = t[:, T_EFFORT_MAX]
         np.copyto(s.effort, np.minimum(e_max, s.effort + p.effort_inc),
                   where=on & (stamina >= p.effort_inc_thr * st_max) & (s.effort < e_max))
+        # inc <= 8000 - stamina and <= capacity, so neither needs clamping afterwards
         inc = np.minimum(s.recovery * t[:, T_STAMINA_INC_MAX], st_max - stamina)
         if p.stamina_capacity >= 0.0:
-            inc = np.minimum(inc, s.capacity)
-            np.copyto(s.capacity, np.maximum(0.0, s.capacity - inc), where=on)
-        np.copyto(stamina, np.minimum(st_max, stamina + inc), where=on)
+            np.minimum(inc, s.capacity, out=inc)
+        inc *= on
+        stamina += inc
+        if p.stamina_capacity >= 0.0:
+            s.capacity -= inc
 
     def recover_all(self, i: int) -> None:
         """``Player::recoverAll``: full stamina, recovery 1, the type's effort_max, full capacity.

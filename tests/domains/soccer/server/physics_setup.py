@@ -21,18 +21,21 @@ class RecordingHooks:
     def __init__(self) -> None:
         self.calls: list[tuple[Any, ...]] = []
         self.on_caught: Any = None
+        self.accel_r: list[float] = []
 
     def ball_touched(self, i: int) -> None:
         self.calls.append(("ball_touched", i))
 
-    def kick_taken(self, i: int) -> None:
+    def kick_taken(self, i: int, accel_r: float) -> None:
         self.calls.append(("kick_taken", i))
+        self.accel_r.append(accel_r)
 
     def failed_kick(self, i: int) -> None:
         self.calls.append(("failed_kick", i))
 
-    def tackle_taken(self, i: int, foul: bool) -> None:
+    def tackle_taken(self, i: int, foul: bool, accel_r: float) -> None:
         self.calls.append(("tackle_taken", i, foul))
+        self.accel_r.append(accel_r)
 
     def failed_tackle(self, i: int, foul: bool) -> None:
         self.calls.append(("failed_tackle", i, foul))

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from domains.soccer.params import ServerParams
+from domains.soccer.server.body import arm_state
 from domains.soccer.server.commands_effects import (
-    arm_cycles,
     catch_success_probability,
     tackle_fail_probability,
 )
@@ -104,7 +104,7 @@ def test_kick_effective_power_straight_ahead() -> None:
     dist = 0.5 - 0.3 - 0.085  # minus player_size and ball_size
     eff = 100 * 0.027 * (1 - 0.25 * dist / 0.7)
     assert s.acc[BALL] == pytest.approx((eff, 0.0))
-    assert hooks.calls == [("kick_taken", 0)]
+    assert hooks.calls == [("kick_taken", 0)] and hooks.accel_r == pytest.approx([eff])
     assert s.flags[0] & KICK and not s.flags[0] & KICK_FAULT
     assert s.kick_cycles[0] == 1 and s.counts[0, C_KICK] == 1
     ph.inc_movable_objects()
@@ -216,7 +216,7 @@ def test_tackle_effect_straight_and_sideways() -> None:
     ph, s, hooks = tackle_setup((1.0, 0.0))  # fail prob 1/64: seeded, succeeds
     assert ph.tackle(0, 0.0)
     assert s.acc[BALL] == pytest.approx((100 * 0.027, 0.0))
-    assert hooks.calls == [("tackle_taken", 0, False)]
+    assert hooks.calls == [("tackle_taken", 0, False)] and hooks.accel_r == pytest.approx([2.7])
     assert s.flags[0] & TACKLE and s.tackle_cycles[0] == 10
     ph, s, _ = tackle_setup((0.7, 0.7))  # ball at 45 degrees: (1 - 0.5 * 0.25)
     assert ph.tackle(0, 90.0)
@@ -386,14 +386,14 @@ def test_pointto_bans_and_expires() -> None:
     ph, s, _ = make()
     s.pos[0] = (1.0, 2.0)
     s.body_committed[0], s.neck_committed[0] = 90 * DEG, -90 * DEG
-    assert arm_cycles(ph.params, s)[1][0] == 0  # not pointing at the start
+    assert not arm_state(ph.params, s)[0][0]  # not pointing at the start
     assert ph.pointto(0, 10.0, 30.0)
     assert s.arm_target[0] == pytest.approx((1.0 + 10 * math.cos(30 * DEG), 2.0 + 10 * math.sin(30 * DEG)))
     assert not ph.pointto(0, 5.0, 0.0) and not ph.pointto_off(0)  # point_to_ban 5
-    movable, expires = arm_cycles(ph.params, s)
-    assert (movable[0], expires[0]) == (5, 20)
+    pointing, movable, expires = arm_state(ph.params, s)
+    assert (pointing[0], movable[0], expires[0]) == (True, 5, 20)
     for _ in range(5):
         ph.reset_command_flags()  # ages the arm
-    assert arm_cycles(ph.params, s)[0][0] == 0
+    assert arm_state(ph.params, s)[1][0] == 0
     assert ph.pointto_off(0)
-    assert arm_cycles(ph.params, s)[1][0] == 0 and s.counts[0, C_POINTTO] == 2
+    assert not arm_state(ph.params, s)[0][0] and s.counts[0, C_POINTTO] == 2
