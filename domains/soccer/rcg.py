@@ -43,6 +43,7 @@ from domains.soccer.params import PlayerParams, ServerParams
 from domains.soccer.protocol.init_msgs import player_param_msg, player_type_msg, server_param_msg
 from domains.soccer.protocol.numbers import deg2rad, quantize, rad2deg
 from domains.soccer.rcg_reader import RcgError, RcgLog, RcgPlayer, RcgShow, RcgTeam, read_rcg
+from domains.soccer.server.body import arm_state
 from domains.soccer.server.field import PlayMode
 from domains.soccer.server.hetero import HeteroType
 from domains.soccer.server.state import (
@@ -187,7 +188,7 @@ class RcgWriter:
         else:
             self._out = target  # type: ignore[assignment]
         self._last_mode: PlayMode = PlayMode.null
-        self._last_team: tuple = (None, None, 0, 0, 0, 0)
+        self._last_team: tuple = ("", "", 0, 0, 0, 0)  # the server starts from empty names
         self._wrote_final = False
         self._closed = False
         va = server_params.visible_angle
@@ -251,7 +252,7 @@ class RcgWriter:
         att = np.where(enabled & (state.attention >= 0), state.attention, N_PLAYERS).tolist()
         quality, width, synch = state.view_quality.tolist(), state.view_width.tolist(), self.synch.tolist()
         en = enabled.tolist()
-        pointing = state.arm_pointing.tolist()
+        pointing = arm_state(self.sp, state)[0].tolist()
         ball = np.rint(np.concatenate([state.pos[BALL], state.vel[BALL]]) / PREC) * PREC
         values: list = [state.time, *ball.tolist()]
         view_text, focus_text = self._view_text, _FOCUS_STR
@@ -317,7 +318,7 @@ def state_from_show(show: RcgShow, play_mode: PlayMode = PlayMode.play_on) -> Ga
             s.attention[i] = (0 if p.focus[0] == "l" else N_TEAM) + p.focus[1] - 1
         s.counts[i, : len(p.counts)] = p.counts
         if p.point is not None:
-            s.arm_pointing[i], s.arm_target[i] = True, p.point
+            s.arm_timer[i], s.arm_target[i] = 0, p.point  # pointed this cycle
     return s
 
 

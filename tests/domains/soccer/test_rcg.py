@@ -78,7 +78,7 @@ def test_cycles_modes_teams_unconnected_and_the_end(tmp_path):
     s.play_mode, s.time = PlayMode.kick_off_l, 0
     assert w.write_cycle(s)
     s.play_mode, s.time = PlayMode.play_on, 1
-    s.arm_pointing[0], s.arm_target[0] = True, (10.123456, -3.0)
+    s.arm_timer[0], s.arm_target[0] = 3, (10.123456, -3.0)  # pointed 3 cycles ago
     s.attention[0] = 12
     w.write_cycle(s)
     s.time = 2
@@ -141,6 +141,19 @@ def test_names_for_missing_teams_coaches_and_penalties():
     assert team_name_score(("A", "B"), (1, 1), ("coachA", "")) == "A_coachA_1-vs-B_1"
     assert team_name_score(("A", "B"), (1, 1), penalties=(4, 1, 3, 2)) == "A_1_4w-vs-B_1_3"
     assert team_name_score(("A", "B"), (2, 1), penalties=(4, 1, 3, 2)) == "A_2-vs-B_1"
+
+
+def test_no_team_line_while_there_are_no_teams():
+    out = io.StringIO()
+    w = writer(out)
+    s = GameState(play_mode=PlayMode.play_on)
+    w.write_cycle(s)
+    s.team_names[0] = "A"
+    s.time = 1
+    w.write_cycle(s)
+    records = [line.split(" ")[0] for line in out.getvalue().split("\n")[21:] if line]
+    assert records == ["(playmode", "(show", "(team", "(show"]
+    assert "(team 1 A null 0 0)" in out.getvalue()
 
 
 def test_team_line_with_penalties_and_states_in_hex():
