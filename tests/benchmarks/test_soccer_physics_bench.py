@@ -12,6 +12,8 @@ game of chasers gives them (dash, turn or kick).
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from domains.soccer.params import ServerParams
@@ -22,6 +24,15 @@ from domains.soccer.server.state import BALL, GameState
 
 CYCLES = 100
 BUDGET_US = 150.0
+
+
+def _numpy_op_us() -> float:
+    """The cost of one small numpy operation (23 floats times 2) now, to judge a loaded machine."""
+    a = np.ones(23)
+    t0 = time.perf_counter()
+    for _ in range(20000):
+        a * 2.0
+    return (time.perf_counter() - t0) / 20000 * 1e6
 
 
 def _game() -> tuple[Physics, GameState]:
@@ -47,16 +58,16 @@ def _step(ph: Physics) -> None:
 def _commands(ph: Physics, s: GameState) -> None:
     """Chasers: kick toward the right goal when the ball is kickable, else turn or dash at it."""
     rel = s.pos[BALL] - s.pos[:22]
-    dist = np.hypot(rel[:, 0], rel[:, 1])
+    dist = np.hypot(rel[:, 0], rel[:, 1]).tolist()
     ang = np.degrees(np.arctan2(rel[:, 1], rel[:, 0]) - s.body_committed)
-    ang = (ang + 180.0) % 360.0 - 180.0
+    ang = ((ang + 180.0) % 360.0 - 180.0).tolist()
     for i in range(22):
         if dist[i] < 1.0:
             s.command_done[i] = True
-            ph.kick(i, 100.0, float(-ang[i]))
+            ph.kick(i, 100.0, -ang[i])
         elif abs(ang[i]) > 20.0:
             s.command_done[i] = True
-            ph.turn(i, float(ang[i]))
+            ph.turn(i, ang[i])
         else:
             ph.dash(i, 100.0)
 
@@ -79,6 +90,9 @@ def test_physics_step(benchmark):
     us = benchmark.stats.stats.median / CYCLES * 1e6
     benchmark.extra_info["us_per_step"] = round(us, 1)
     benchmark.extra_info["budget_us"] = BUDGET_US
+    op = _numpy_op_us()
+    benchmark.extra_info["numpy_op_us"] = round(op, 2)
+    benchmark.extra_info["step_in_numpy_ops"] = round(us / op)
     assert s.counts[:, 1].sum() > 0  # the players did dash
 
 
@@ -93,4 +107,7 @@ def test_physics_cycle_with_commands(benchmark):
     benchmark.pedantic(run, rounds=5, iterations=1, warmup_rounds=1)
     us = benchmark.stats.stats.median / CYCLES * 1e6
     benchmark.extra_info["us_per_cycle"] = round(us, 1)
+    op = _numpy_op_us()
+    benchmark.extra_info["numpy_op_us"] = round(op, 2)
+    benchmark.extra_info["cycle_in_numpy_ops"] = round(us / op)
     assert s.counts[:, 0].sum() + s.counts[:, 1].sum() + s.counts[:, 2].sum() > 0

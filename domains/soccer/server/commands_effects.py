@@ -127,8 +127,8 @@ class CommandEffects:
     state: GameState
     rng: np.random.Generator
     hooks: TouchHooks
-    player_randp: np.ndarray
-    kick_rand_factor: np.ndarray
+    player_randp: list[float]
+    kick_rand_factor: list[float]
     _leg_rate: np.ndarray
     _leg_unit: np.ndarray
 
@@ -144,8 +144,12 @@ class CommandEffects:
 
     def dash(self, i: int, power: float, dir: float = 0.0) -> None:
         """``(dash POWER [DIR])``: both legs dash with (power, dir); applied at the next step."""
-        self.dash_leg(i, 0, power, dir)
-        self.dash_leg(i, 1, power, dir)
+        legs = self.state.leg_set[i]
+        if legs[0] or legs[1]:
+            self.dash_leg(i, 0, power, dir)
+            self.dash_leg(i, 1, power, dir)
+        else:  # both legs at once (the common case, one write per field)
+            self._set_legs(i, slice(None), power, dir)
 
     def dash_leg(self, i: int, leg: int, power: float, dir: float) -> bool:
         """One leg of ``(dash (l P D) (r P D))`` (leg 0 left, 1 right); False if the leg already acted.
@@ -156,9 +160,13 @@ class CommandEffects:
         kick and while tackle-frozen) and sets ``command_done`` and
         ``dash_cycles``; the dash is counted when the step applies it.
         """
-        s, p = self.state, self.params
-        if s.leg_set[i, leg]:
+        if self.state.leg_set[i, leg]:
             return False
+        self._set_legs(i, leg, power, dir)
+        return True
+
+    def _set_legs(self, i: int, leg: int | slice, power: float, dir: float) -> None:
+        s, p = self.state, self.params
         d = min(max(dir, p.min_dash_angle), p.max_dash_angle)
         if p.dash_angle_step >= 1.0e-10:
             d = p.dash_angle_step * round(d / p.dash_angle_step)
@@ -167,23 +175,27 @@ class CommandEffects:
         s.leg_set[i, leg] = True
         s.leg_dash[i, leg] = True
         self._leg_rate[i, leg] = dash_dir_rate(p, d)
-        self._leg_unit[i, leg] = complex(math.cos(math.radians(d)), math.sin(math.radians(d)))
+        rad = math.radians(d)
+        self._leg_unit[i, leg] = complex(math.cos(rad), math.sin(rad))
         s.dash_cycles[i] = 1
         s.command_done[i] = True
-        return True
 
     # ---- turn, neck ---------------------------------------------------------------------------
 
+    def _uniform(self, lo: float, hi: float) -> float:
+        """``drand(lo, hi)`` (one draw; ``lo + (hi - lo) * U[0, 1)`` as numpy's uniform does)."""
+        return lo + (hi - lo) * self.rng.random()
+
     def turn(self, i: int, moment: float) -> None:
         """``(turn MOMENT)``: body = committed + (1 + U(±player_rand)) * moment / (1 + inertia*|v|)."""
-
         s, p = self.state, self.params
         s.leg_set[i] = True
         m = math.radians(min(max(moment, p.minmoment), p.maxmoment))
-        randp = float(self.player_randp[i])
-        noise = 1.0 + float(self.rng.uniform(-randp, randp))
-        speed = math.hypot(s.vel[i, 0], s.vel[i, 1])
-        s.body[i] = normalize(s.body_committed[i] + noise * m / (1.0 + s.ptype[i, T_INERTIA_MOMENT] * speed))
+        randp = self.player_randp[i]
+        noise = 1.0 + self._uniform(-randp, randp)
+        vx, vy = s.vel[i].tolist()
+        inertia = s.ptype[i, T_INERTIA_MOMENT]
+        s.body[i] = normalize(s.body_committed[i] + noise * m / (1.0 + inertia * math.hypot(vx, vy)))
         s.counts[i, C_TURN] += 1
 
     def turn_neck(self, i: int, moment: float) -> None:
@@ -217,29 +229,30 @@ class CommandEffects:
         if s.play_mode in KICK_REFUSED_MODES:
             s.flags[i] |= KICK_FAULT
             return False
-        rx, ry = s.pos[BALL, 0] - s.pos[i, 0], s.pos[BALL, 1] - s.pos[i, 1]
-        if rx * rx + ry * ry > self.kickable_area(i) ** 2:
+        (bx, by), (px, py) = s.pos[BALL].tolist(), s.pos[i].tolist()
+        rx, ry = bx - px, by - py
+        t = s.ptype[i].tolist()
+        size, margin, kick_power_rate, kick_rand = (
+            t[T_SIZE], t[T_KICKABLE_MARGIN], t[T_KICK_POWER_RATE], t[T_KICK_RAND])
+        kickable = size + p.ball_size + margin
+        if rx * rx + ry * ry > kickable * kickable:
             s.flags[i] |= KICK_FAULT
             self.hooks.failed_kick(i)
             return False
-        t = s.ptype[i]
-        body = s.body_committed[i]
+        body = float(s.body_committed[i])
         dir_diff = abs(normalize(math.atan2(ry, rx) - body))
-        dist_ball = math.hypot(rx, ry) - t[T_SIZE] - p.ball_size
-        margin = t[T_KICKABLE_MARGIN]
-        eff = power * t[T_KICK_POWER_RATE] * (1.0 - 0.25 * dir_diff / math.pi - 0.25 * dist_ball / margin)
+        dist_ball = math.hypot(rx, ry) - size - p.ball_size
+        eff = power * kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi - 0.25 * dist_ball / margin)
         ax, ay = eff * math.cos(d + body), eff * math.sin(d + body)
         pos_rate = 0.5 + 0.25 * (dir_diff / math.pi + dist_ball / margin)
-        ball_speed = math.hypot(s.vel[BALL, 0], s.vel[BALL, 1])
-        speed_rate = 0.5 + 0.5 * (ball_speed / (p.ball_speed_max * p.ball_decay))
-        kick_rand = t[T_KICK_RAND] * self.kick_rand_factor[i]
-        max_rand = kick_rand * (power / p.maxpower) * (pos_rate + speed_rate)
-        r = float(self.rng.uniform(0.0, max_rand))
-        th = float(self.rng.uniform(-math.pi, math.pi))
+        bvx, bvy = s.vel[BALL].tolist()
+        speed_rate = 0.5 + 0.5 * (math.hypot(bvx, bvy) / (p.ball_speed_max * p.ball_decay))
+        max_rand = kick_rand * self.kick_rand_factor[i] * (power / p.maxpower) * (pos_rate + speed_rate)
+        r = self._uniform(0.0, max_rand)
+        th = self._uniform(-math.pi, math.pi)
         ax, ay = ax + r * math.cos(th), ay + r * math.sin(th)
         s.ball_catcher = -1
-        s.acc[BALL, 0] += ax
-        s.acc[BALL, 1] += ay
+        s.acc[BALL] += (ax, ay)
         self.hooks.kick_taken(i, math.hypot(ax, ay))
         s.counts[i, C_KICK] += 1
         return True
@@ -298,8 +311,8 @@ class CommandEffects:
         speed_rate = 0.5 + 0.5 * (ball_speed / (p.ball_speed_max * p.ball_decay))
         kick_rand = s.ptype[i, T_KICK_RAND] * self.kick_rand_factor[i]
         max_rand = kick_rand * p.tackle_rand_factor * 1.0 * (pos_rate + speed_rate)
-        r = float(self.rng.uniform(0.0, max_rand))
-        th = float(self.rng.uniform(-math.pi, math.pi))
+        r = self._uniform(0.0, max_rand)
+        th = self._uniform(-math.pi, math.pi)
         ax, ay = ax + r * math.cos(th), ay + r * math.sin(th)
         s.ball_catcher = -1
         s.acc[BALL, 0] += ax

@@ -135,13 +135,14 @@ class Physics(CommandEffects):
         # per-player actuator noise (Player::init: player_rand, times the team factor if
         # team_actuator_noise) and the team factor on each type's kick_rand
         team_noise = p.team_actuator_noise
-        self.player_randp = np.where(
+        randp = np.where(
             SIDES > 0, p.player_rand * (p.prand_factor_l if team_noise else 1.0),
             p.player_rand * (p.prand_factor_r if team_noise else 1.0))
-        self.kick_rand_factor = np.where(
+        self.player_randp: list[float] = randp.tolist()
+        self.kick_rand_factor: list[float] = np.where(
             SIDES > 0, p.kick_rand_factor_l if team_noise else 1.0,
-            p.kick_rand_factor_r if team_noise else 1.0)
-        self._randp = np.append(self.player_randp, p.ball_rand)
+            p.kick_rand_factor_r if team_noise else 1.0).tolist()
+        self._randp = np.append(randp, p.ball_rand)
         self._slowness = np.where(SIDES > 0, p.slowness_on_top_for_left_team,
                                   p.slowness_on_top_for_right_team)
         self._weight = np.append(np.full(N_PLAYERS, p.player_weight), p.ball_weight)
@@ -233,8 +234,8 @@ class Physics(CommandEffects):
             for i in np.flatnonzero(uneven).tolist():
                 along = ((accel[i, 0] - accel[i, 1]) * body_unit[i].conjugate()).real
                 omega = along / (2.0 * t[i, T_SIZE])
-                randp = float(self.player_randp[i])
-                noise = float(self.rng.uniform(-randp, randp))
+                randp = self.player_randp[i]
+                noise = self._uniform(-randp, randp)
                 s.body[i] = normalize(float(s.body_committed[i]) + (1.0 + noise) * omega)
         np.copyto(s.stamina, np.maximum(0.0, s.stamina - consumed), where=act)
 
@@ -389,39 +390,37 @@ class Physics(CommandEffects):
                 break
             if collided is None:
                 collided = np.zeros(23, dtype=bool)
-            total = np.zeros((23, 2))
+            total = np.zeros(23, dtype=np.complex128)
             count = np.zeros(23)
-            pos = s.pos
             if any_ball:
-                play_on = s.play_mode == PlayMode.play_on
-                for i in np.flatnonzero(ball_hit).tolist():
-                    s.flags[i] |= BALL_TO_PLAYER | BALL_COLLIDE
+                hit = np.flatnonzero(ball_hit)
+                s.flags[hit] |= BALL_TO_PLAYER | BALL_COLLIDE
+                for i in hit.tolist():
                     self.hooks.ball_touched(i)
-                    if play_on:
-                        a, b = self._separate(BALL, i)
-                    else:
-                        b2p = pos[i] - pos[BALL]
-                        if b2p[0] == 0.0 and b2p[1] == 0.0:
-                            ang = self.rng.uniform(-math.pi, math.pi)
-                            b2p = np.array([math.cos(ang), math.sin(ang)])
-                        n = max(math.hypot(b2p[0], b2p[1]), EPS)
-                        a = pos[BALL].copy()
-                        b = pos[BALL] + b2p * ((size[BALL] + size[i] + EPS) / n)
-                    total[BALL] += a
-                    total[i] += b
-                    count[BALL] += 1
-                    count[i] += 1
+                ball = zpos[BALL]
+                if s.play_mode == PlayMode.play_on:
+                    ball_new, player_new = self._separate_pairs(np.full(hit.size, BALL), hit)
+                    total[BALL] += ball_new.sum()
+                else:  # only the player is pushed off the ball, which stays (but counts as collided)
+                    b2p = zpos[hit] - ball
+                    for k in np.flatnonzero(b2p == 0).tolist():
+                        b2p[k] = np.exp(1j * self._uniform(-math.pi, math.pi))
+                    player_new = ball + b2p * ((size[BALL] + size[hit] + EPS) / np.maximum(np.abs(b2p), EPS))
+                    total[BALL] += ball * hit.size
+                count[BALL] += hit.size
+                total[hit] += player_new
+                count[hit] += 1
             if any_pair:
-                for i, j in np.argwhere(pair_hit).tolist():
-                    s.flags[i] |= PLAYER_COLLIDE
-                    s.flags[j] |= PLAYER_COLLIDE
-                    a, b = self._separate(i, j)
-                    total[i] += a
-                    total[j] += b
-                    count[i] += 1
-                    count[j] += 1
+                first, second = np.nonzero(pair_hit)
+                s.flags[first] |= PLAYER_COLLIDE
+                s.flags[second] |= PLAYER_COLLIDE
+                a_new, b_new = self._separate_pairs(first, second)
+                np.add.at(total, first, a_new)
+                np.add.at(total, second, b_new)
+                count[:N_PLAYERS] += np.bincount(first, minlength=N_PLAYERS)
+                count[:N_PLAYERS] += np.bincount(second, minlength=N_PLAYERS)
             moved = count > 0
-            pos[moved] = total[moved] / count[moved, None]
+            zpos[moved] = total[moved] / count[moved]
             collided |= moved
         if collided is not None:
             s.vel[collided] *= -0.1
@@ -443,28 +442,36 @@ class Physics(CommandEffects):
             self._limits_key = key
         return self._limits
 
-    def _separate(self, a: int, b: int) -> tuple[np.ndarray, np.ndarray]:
-        """``Stadium::calcCollisionPos``: a and b placed (sum of sizes)/2 + EPS from their midpoint."""
-        pos, size = self.state.pos, self._size
-        pa, pb = pos[a], pos[b]
+    def _separate_pairs(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``Stadium::calcCollisionPos`` for the pairs (a[k], b[k]) at once (complex positions).
+
+        Each pair is placed (sum of sizes)/2 + EPS either side of its midpoint
+        (at a random angle if they coincide), then pushed apart by 0.01 % steps
+        (at most 10) while rounding still leaves them overlapping.
+        """
+        zpos, size = self._z(self.state.pos), self._size
+        pa, pb = zpos[a], zpos[b]
         mid = (pa + pb) / 2.0
         ma, mb = pa - mid, pb - mid
-        half = (size[a] + size[b]) / 2.0 + EPS
-        if (pa[0] == pb[0] and pa[1] == pb[1]) or (
-            math.hypot(ma[0], ma[1]) < EPS and math.hypot(mb[0], mb[1]) < EPS
-        ):
-            ang = self.rng.uniform(-math.pi, math.pi)
-            ma = half * np.array([math.cos(ang), math.sin(ang)])
-            mb = -ma
-        else:
-            ma = ma * (half / max(math.hypot(ma[0], ma[1]), EPS))
-            mb = mb * (half / max(math.hypot(mb[0], mb[1]), EPS))
+        sum_size = size[a] + size[b]
+        half = sum_size / 2.0 + EPS
+        ra, rb = np.abs(ma), np.abs(mb)
+        ma *= half / np.maximum(ra, EPS)
+        mb *= half / np.maximum(rb, EPS)
+        same = (pa == pb) | ((ra < EPS) & (rb < EPS))
+        for k in np.flatnonzero(same).tolist():
+            ang = self._uniform(-math.pi, math.pi)
+            ma[k] = half[k] * np.exp(1j * ang)
+            mb[k] = half[k] * np.exp(1j * normalize(ang + math.pi))
         apos, bpos = mid + ma, mid + mb
-        limit = (size[a] + size[b]) ** 2
+        limit = sum_size * sum_size
         for _ in range(10):
-            if (apos[0] - bpos[0]) ** 2 + (apos[1] - bpos[1]) ** 2 >= limit:
+            gap = apos - bpos
+            short = gap.real * gap.real + gap.imag * gap.imag < limit
+            if not short.any():
                 break
-            ma, mb = ma * 1.0001, mb * 1.0001
+            ma = np.where(short, ma * 1.0001, ma)
+            mb = np.where(short, mb * 1.0001, mb)
             apos, bpos = mid + ma, mid + mb
         return apos, bpos
 
