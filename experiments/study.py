@@ -48,16 +48,18 @@ from __future__ import annotations
 
 import re
 import tomllib
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from mpades.bundled import BundledFiles
 from mpades.config import format_validation_error
 
 NAME = r"^[A-Za-z0-9_.-]+$"
 REDUCTIONS = ("value", "mean", "last", "first", "auc", "sum", "min", "max")
-BUNDLED_DIR = Path(__file__).parent / "studies"
+STUDIES = BundledFiles(Path(__file__).parent / "studies", ".toml")
 BASE_CONDITION = "base"
 
 
@@ -248,12 +250,7 @@ class Study(BaseModel):
 
     @model_validator(mode="after")
     def _references(self) -> Study:
-        ids: set[str] = set()
-        for i, claim in enumerate(self.claims):
-            where = f"claims[{i}] ({claim.id})"
-            if claim.id in ids:
-                raise ValueError(f"{where}: the id is used twice")
-            ids.add(claim.id)
+        for where, claim in _with_unique_ids(self.claims, "claims"):
             if claim.metric not in self.metrics:
                 raise ValueError(
                     f"{where}.metric: unknown metric {claim.metric!r} "
@@ -297,14 +294,23 @@ class Study(BaseModel):
         return self
 
 
+_Identified = TypeVar("_Identified", ClaimSpec, FigureSpec)
+
+
+def _with_unique_ids(items: list[_Identified], table: str) -> Iterator[tuple[str, _Identified]]:
+    """Each item with where it is (``claims[2] (C3)``); ``ValueError`` at an id used twice."""
+    ids: set[str] = set()
+    for i, item in enumerate(items):
+        where = f"{table}[{i}] ({item.id})"
+        if item.id in ids:
+            raise ValueError(f"{where}: the id is used twice")
+        ids.add(item.id)
+        yield where, item
+
+
 def _check_figures(study: Study) -> None:
     """Figure ids are unique, metrics are series keys, every line is one distinct condition."""
-    ids: set[str] = set()
-    for i, fig in enumerate(study.figures):
-        where = f"figures[{i}] ({fig.id})"
-        if fig.id in ids:
-            raise ValueError(f"{where}: the id is used twice")
-        ids.add(fig.id)
+    for where, fig in _with_unique_ids(study.figures, "figures"):
         spec = study.metrics.get(fig.metric)
         if spec is not None and (spec.source or fig.metric) != fig.metric:
             raise ValueError(
@@ -384,11 +390,7 @@ def parse_selector(selector: Selector, factors: dict[str, Levels], where: str) -
 
 def resolve_study_path(spec: str | Path) -> Path:
     """A study file path; a bare name like ``bench_example`` finds a bundled study."""
-    path = Path(spec)
-    if path.exists() or path.suffix:
-        return path
-    bundled = BUNDLED_DIR / f"{path.name}.toml"
-    return bundled if bundled.exists() else path
+    return STUDIES.resolve(spec)
 
 
 def _read_toml(path: Path, what: str) -> dict[str, Any]:

@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from mpades.bundled import BundledFiles
+
 WALL, OPEN, START, GOAL, COMMENT = "#", ".", "S", "G", ";"
 Cell = tuple[int, int]
 MOVES: dict[str, Cell] = {"N": (0, -1), "E": (1, 0), "S": (0, 1), "W": (-1, 0)}
@@ -208,21 +210,17 @@ def parse_layout(text: str, source: str = "<layout>") -> Layout:
     return Layout(fixed, moving, tuple(starts), goal)
 
 
-BUNDLED_DIR = Path(__file__).parent / "layouts"
+LAYOUTS = BundledFiles(Path(__file__).parent / "layouts", ".txt")
 
 
 def resolve_layout_path(spec: str | Path) -> Path:
     """A layout file path; a bare name like ``moving15`` finds a bundled layout."""
-    path = Path(spec)
-    if path.exists() or path.suffix or len(path.parts) > 1:
-        return path
-    bundled = BUNDLED_DIR / f"{path.name}.txt"
-    return bundled if bundled.exists() else path
+    return LAYOUTS.resolve(spec)
 
 
 def bundled_layouts() -> list[str]:
     """Names of the layouts shipped with the domain."""
-    return sorted(p.stem for p in BUNDLED_DIR.glob("*.txt"))
+    return LAYOUTS.names()
 
 
 def load_layout(path: str | Path) -> Layout:
