@@ -39,6 +39,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from typing import Any
 
 from domains.soccer.clang import ast
@@ -52,6 +53,32 @@ _ALL = range(1, 12)
 
 class ClangEvalError(ValueError):
     """Advice that cannot be evaluated: unknown name, cycle, unbound variable."""
+
+
+class CycleGuard:
+    """The named definitions being followed now; meeting one of them again is a cycle."""
+
+    def __init__(self) -> None:
+        self.active: set[tuple[str, str]] = set()
+
+    def __contains__(self, key: tuple[str, str]) -> bool:
+        return key in self.active
+
+    def enter(self, kind: str, name: str) -> None:
+        """Start following ``name``; :class:`ClangEvalError` if it is being followed."""
+        key = (kind, name)
+        if key in self.active:
+            raise ClangEvalError(f"{kind} {name!r} is defined in terms of itself")
+        self.active.add(key)
+
+    @contextmanager
+    def following(self, kind: str, name: str) -> Iterator[None]:
+        """Follow ``name`` for the duration of the ``with`` block."""
+        self.enter(kind, name)
+        try:
+            yield
+        finally:
+            self.active.discard((kind, name))
 
 
 class Definitions:
@@ -102,22 +129,23 @@ class Definitions:
         """The action defined as ``name``."""
         return self._lookup(self.actions, "action", name)
 
+    def resolve_directive(self, directive: ast.Directive) -> ast.DirCommand:
+        """The ``(do|dont ...)`` a directive stands for, following named directives."""
+        return self._follow(directive, ast.DirNamed, self.directives, "directive")
+
+    def resolve_action(self, action: ast.Action) -> ast.Action:
+        """The action a named action stands for (itself if it is not named)."""
+        return self._follow(action, ast.ActNamed, self.actions, "action")
+
+    def _follow(self, item: Any, named: type, table: dict[str, Any], kind: str) -> Any:
+        guard = CycleGuard()
+        while isinstance(item, named):
+            guard.enter(kind, item.name)
+            item = self._lookup(table, kind, item.name)
+        return item
+
 
 _NO_DEFINITIONS = Definitions()
-
-
-class _Guard:
-    """Detects a named definition that refers back to itself."""
-
-    def __init__(self) -> None:
-        self.active: set[tuple[str, str]] = set()
-
-    def enter(self, kind: str, name: str) -> tuple[str, str]:
-        key = (kind, name)
-        if key in self.active:
-            raise ClangEvalError(f"{kind} {name!r} is defined in terms of itself")
-        self.active.add(key)
-        return key
 
 
 # -------------------------------------------------------------------- points
@@ -208,7 +236,7 @@ def region_contains(
     state: GameState,
     bindings: Bindings = _EMPTY,
     definitions: Definitions = _NO_DEFINITIONS,
-    _guard: _Guard | None = None,
+    _guard: CycleGuard | None = None,
 ) -> bool:
     """Whether ``position`` lies in ``region`` now."""
     if isinstance(region, ast.RegNull):
@@ -218,14 +246,11 @@ def region_contains(
             region_contains(r, position, state, bindings, definitions, _guard) for r in region.regions
         )
     if isinstance(region, ast.RegNamed):
-        guard = _guard or _Guard()
-        key = guard.enter("region", region.name)
-        try:
+        guard = _guard or CycleGuard()
+        with guard.following("region", region.name):
             return region_contains(
                 definitions.region(region.name), position, state, bindings, definitions, guard
             )
-        finally:
-            guard.active.discard(key)
     if isinstance(region, ast.RegArc):
         center = evaluate_point(region.center, state, bindings)
         return center is not None and _in_arc(position, region, center)
@@ -319,7 +344,7 @@ def solutions(
     definitions: Definitions = _NO_DEFINITIONS,
 ) -> Iterator[Bindings]:
     """Every extension of ``bindings`` under which ``condition`` holds, without repeats."""
-    return _dedupe(_solve(condition, state, bindings, definitions, _Guard()))
+    return _dedupe(_solve(condition, state, bindings, definitions, CycleGuard()))
 
 
 def holds(
@@ -329,11 +354,11 @@ def holds(
     definitions: Definitions = _NO_DEFINITIONS,
 ) -> bool:
     """Whether ``condition`` is true now (for some binding of its free variables)."""
-    return next(_solve(condition, state, bindings, definitions, _Guard()), None) is not None
+    return next(_solve(condition, state, bindings, definitions, CycleGuard()), None) is not None
 
 
 def _solve(c: ast.Condition, state: GameState, b: Bindings, defs: Definitions,
-           guard: _Guard) -> Iterator[Bindings]:
+           guard: CycleGuard) -> Iterator[Bindings]:
     if isinstance(c, ast.CondTrue):
         yield b
     elif isinstance(c, ast.CondFalse):
@@ -379,18 +404,15 @@ def _solve(c: ast.Condition, state: GameState, b: Bindings, defs: Definitions,
             if c.min <= count <= c.max:
                 yield nb
     elif isinstance(c, ast.CondNamed):
-        key = guard.enter("condition", c.name)
-        try:  # solved eagerly so the guard is released before anything is yielded
+        with guard.following("condition", c.name):  # solved eagerly: released before yielding
             found = list(_solve(defs.condition(c.name), state, b, defs, guard))
-        finally:
-            guard.active.discard(key)
         yield from found
     else:
         raise TypeError(f"not a CLang condition: {c!r}")
 
 
 def _solve_and(conds: tuple[ast.Condition, ...], i: int, state: GameState, b: Bindings,
-               defs: Definitions, guard: _Guard) -> Iterator[Bindings]:
+               defs: Definitions, guard: CycleGuard) -> Iterator[Bindings]:
     if i == len(conds):
         yield b
         return

@@ -34,6 +34,7 @@ from domains.soccer.clang import ast
 from domains.soccer.clang.eval import (
     Bindings,
     ClangEvalError,
+    CycleGuard,
     Definitions,
     members,
     solutions,
@@ -178,8 +179,11 @@ class RuleBase:
         for name, rule, is_model in sources:
             if model is not None and is_model != model:
                 continue
+            guard = CycleGuard()
             try:
-                advice = list(self._collect(rule, state, {}, unum, team, {name} if name else set()))
+                if name:
+                    guard.enter("rule", name)
+                advice = list(self._collect(rule, state, {}, unum, team, guard))
             except ClangEvalError as exc:
                 if strict:
                     raise
@@ -190,48 +194,27 @@ class RuleBase:
         return list(found)
 
     def _collect(self, rule: ast.Rule, state: GameState, bindings: Bindings, unum: int,
-                 team: str, visiting: set[str]) -> Iterator[tuple[ast.DirCommand, Bindings]]:
+                 team: str, guard: CycleGuard) -> Iterator[tuple[ast.DirCommand, Bindings]]:
         if isinstance(rule, ast.IdRule):
-            names = list(self._rules) if isinstance(rule.ids, ast.AllIds) else rule.ids.names
-            for name in names:
-                if name in visiting:
-                    if isinstance(rule.ids, ast.AllIds):
-                        continue  # "all" inside a rule means the other rules
-                    raise ClangEvalError(f"rule {name!r} is defined in terms of itself")
+            every = isinstance(rule.ids, ast.AllIds)
+            for name in list(self._rules) if every else rule.ids.names:
+                if every and ("rule", name) in guard:
+                    continue  # "all" inside a rule means the other rules
                 if name not in self._rules:
                     raise ClangEvalError(f"no rule named {name!r}")
-                yield from self._collect(self._rules[name].rule, state, bindings, unum, team,
-                                         visiting | {name})
+                with guard.following("rule", name):
+                    yield from self._collect(self._rules[name].rule, state, bindings, unum, team,
+                                             guard)
             return
         for b in list(solutions(rule.condition, state, bindings, self.definitions)):
             if isinstance(rule, ast.NestedRule):
                 for inner in rule.rules:
-                    yield from self._collect(inner, state, b, unum, team, visiting)
+                    yield from self._collect(inner, state, b, unum, team, guard)
                 continue
             for directive in rule.directives:
-                command = self.resolve_directive(directive)
+                command = self.definitions.resolve_directive(directive)
                 if command.team != team:
                     continue
                 for u, nb in members(command.players, b):
                     if u == unum:
                         yield command, nb
-
-    def resolve_directive(self, directive: ast.Directive) -> ast.DirCommand:
-        """The ``(do|dont ...)`` a directive stands for, following named directives."""
-        seen: set[str] = set()
-        while isinstance(directive, ast.DirNamed):
-            if directive.name in seen:
-                raise ClangEvalError(f"directive {directive.name!r} is defined in terms of itself")
-            seen.add(directive.name)
-            directive = self.definitions.directive(directive.name)
-        return directive
-
-    def resolve_action(self, action: ast.Action) -> ast.Action:
-        """The action a named action stands for (itself if it is not named)."""
-        seen: set[str] = set()
-        while isinstance(action, ast.ActNamed):
-            if action.name in seen:
-                raise ClangEvalError(f"action {action.name!r} is defined in terms of itself")
-            seen.add(action.name)
-            action = self.definitions.action(action.name)
-        return action

@@ -77,7 +77,7 @@ def test_named_conditions_directives_and_actions_are_resolved():
     assert nine.directive == A.DirCommand(True, "our", A.UnumSet((9, 10)), (A.ActPos(A.RegNamed("Mid")),))
     [one] = base.directives_for(STATE, 1)
     assert not one.directive.positive
-    assert base.resolve_action(one.directive.actions[0]) == A.ActDribble(A.RegNamed("Mid"))
+    assert base.definitions.resolve_action(one.directive.actions[0]) == A.ActDribble(A.RegNamed("Mid"))
     assert base.directives_for(STATE, 9, team="opp") == []
 
 
@@ -142,7 +142,21 @@ def test_errors_skip_the_rule_unless_strict():
 def test_a_rule_made_of_itself_is_an_error():
     base = base_with("(define (definerule loop direc ((true) loop)))", "(rule (on loop))")
     assert base.directives_for(STATE, 5) == []
-    assert "itself" in base.last_errors[0][1]
+    assert base.last_errors == [("loop", "rule 'loop' is defined in terms of itself")]
+
+
+def test_named_directives_and_actions_follow_chains_and_refuse_cycles():
+    base = base_with('(define (defined "D1" "D2") (defined "D2" "D1") (defined "Via" "Run")'
+                     ' (definea "A1" "A2") (definea "A2" "A1") (definea "Via" "Go"))',
+                     '(define (definerule loopd direc ((true) "D1")))', "(rule (on loopd))")
+    assert base.definitions.resolve_directive(A.DirNamed("Via")) == base.definitions.directive("Run")
+    assert base.definitions.resolve_action(A.ActNamed("Via")) == A.ActDribble(A.RegNamed("Mid"))
+    with pytest.raises(ClangEvalError, match="^directive 'D1' is defined in terms of itself$"):
+        base.definitions.resolve_directive(A.DirNamed("D1"))
+    with pytest.raises(ClangEvalError, match="^action 'A2' is defined in terms of itself$"):
+        base.definitions.resolve_action(A.ActNamed("A2"))
+    assert base.directives_for(STATE, 5) == []
+    assert base.last_errors == [("loopd", "directive 'D1' is defined in terms of itself")]
 
 
 def test_version_7_tokens_live_for_their_time_to_live():
