@@ -163,12 +163,7 @@ def cmd_bench_kernel(args: argparse.Namespace) -> int:
 
     if args.agents < 1 or args.ticks < 1:
         raise UserError("--agents and --ticks must be >= 1")
-    result = bench_kernel(args.agents, args.ticks, digest=not args.no_digest)
-    if args.json:
-        print(json.dumps(result, sort_keys=True))
-    else:
-        for k, v in result.items():
-            print(f"{k:<14} {v}")
+    _print_bench(bench_kernel(args.agents, args.ticks, digest=not args.no_digest), args.json)
     return 0
 
 
@@ -177,13 +172,19 @@ def cmd_bench_parallel(args: argparse.Namespace) -> int:
 
     if min(args.agents, args.workers, args.periods) < 1 or args.think_ms < 0:
         raise UserError("--agents, --workers and --periods must be >= 1, --think-ms >= 0")
-    result = bench_parallel(args.agents, args.think_ms, args.workers, args.periods)
-    if args.json:
-        print(json.dumps(result, sort_keys=True))
-    else:
-        for k, v in result.items():
-            print(f"{k:<16} {v}")
+    _print_bench(bench_parallel(args.agents, args.think_ms, args.workers, args.periods),
+                 args.json)
     return 0
+
+
+def _print_bench(result: dict[str, Any], as_json: bool) -> None:
+    """A benchmark's figures: one JSON line, or a ``name  value`` row each."""
+    if as_json:
+        print(json.dumps(result, sort_keys=True))
+        return
+    width = max(map(len, result)) + 2
+    for k, v in result.items():
+        print(f"{k:<{width}}{v}")
 
 
 def _load_summary(path: str) -> dict[str, Any]:
