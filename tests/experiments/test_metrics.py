@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from experiments.metrics import MISSING, MetricError, lookup, missing_sources, reduce_metric
@@ -33,7 +32,8 @@ def test_lookup_follows_dots_through_nested_tables() -> None:
     ({"source": "steps", "reduce": "sum"}, 28.0),
     ({"source": "steps", "reduce": "min"}, 4.0),
     ({"source": "steps", "reduce": "max"}, 10.0),
-    ({"source": "steps", "reduce": "auc"}, float(np.trapezoid([10, 8, 6, 4]))),
+    # trapezoids of width 1 under 10, 8, 6, 4: (10+8)/2 + (8+6)/2 + (6+4)/2
+    ({"source": "steps", "reduce": "auc"}, 21.0),
     ({"source": "steps", "reduce": "last", "n": 99}, 7.0),
 ])
 def test_reductions(spec: dict, expected: float) -> None:

@@ -62,5 +62,4 @@ def test_paths_that_cannot_be_followed_name_the_path(path: str, needle: str) -> 
     cfg = apply_overrides(BASE, {})
     with pytest.raises(OverrideError) as err:
         set_path(cfg, path, 1)
-    assert path in str(err.value) or needle in str(err.value)
-    assert needle in str(err.value)
+    assert str(err.value) == f"{path}: {needle}"

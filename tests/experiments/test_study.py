@@ -105,7 +105,7 @@ def test_two_factors_may_not_set_the_same_value() -> None:
 
 
 def test_duplicate_claim_ids_are_rejected() -> None:
-    assert "the id is used twice" in _error(claims=_claim() + _claim())
+    assert _error(claims=_claim() + _claim()).endswith(": claims[1] (C1): the id is used twice")
 
 
 def test_quick_levels_must_exist() -> None:

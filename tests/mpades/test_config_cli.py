@@ -78,18 +78,17 @@ def test_bad_config_one_line_error_exit_2_nothing_written(tmp_path, capsys, text
 def test_bad_cli_input(tmp_path, capsys, argv, message):
     cfg = write(tmp_path, GOOD)
     argv = [a.replace("{cfg}", str(cfg)) for a in argv]
-    with pytest.raises(SystemExit) if "x" in argv else _noop():
-        assert main(argv) == 2
+    assert exit_code(argv) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1, err
 
 
-class _noop:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
+def exit_code(argv: list[str]) -> int:
+    """The exit status of ``mpades ARGV``, whether main returns it or argparse exits."""
+    try:
+        return main(argv)
+    except SystemExit as exc:
+        return exc.code
 
 
 def test_run_writes_summary_and_trace_and_same_digest_twice(tmp_path, capsys):

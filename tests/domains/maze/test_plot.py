@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import struct
 
+import numpy as np
+from matplotlib.colors import to_rgb
+from matplotlib.image import imread
+
 from domains.maze.advice import MazeAdvice
 from domains.maze.layout import load_layout
 from domains.maze.plot import render, render_curve
@@ -30,8 +34,25 @@ def test_render_draws_one_panel_or_one_per_phase(tmp_path):
     assert png_size(regions)[0] == w1
 
 
-def test_render_curve_writes_a_png(tmp_path):
-    path = render_curve({"advised": [(100, 900, 800, 1000), (400, 170, 50, 290),
-                                     (1600, 43, 38, 48)]},
-                        tmp_path / "curve.png", baselines={"wall follower": 146.5})
-    assert png_size(path)[0] > 0
+CURVE = {"advised": [(100, 900, 800, 1000), (400, 170, 50, 290), (1600, 43, 38, 48)]}
+BLUE = to_rgb("#1f77b4")  # the first series' colour
+
+
+def pixels(path) -> np.ndarray:
+    return imread(path)[..., :3]
+
+
+def coloured(img: np.ndarray, rgb, tol: float = 0.02) -> int:
+    return int((np.abs(img - np.array(rgb)).max(axis=2) < tol).sum())
+
+
+def test_render_curve_draws_the_curve_its_band_and_the_baselines(tmp_path):
+    with_base = render_curve(CURVE, tmp_path / "curve.png", baselines={"wall follower": 146.5})
+    plain = render_curve(CURVE, tmp_path / "plain.png")
+    assert png_size(with_base) == png_size(plain) == (7 * 120, round(4.2 * 120))  # inches x dpi
+    img, bare = pixels(with_base), pixels(plain)
+    assert coloured(img, BLUE) > 500                                   # the line and markers
+    assert coloured(img, [0.8 + 0.2 * c for c in BLUE]) > 10_000       # the 20 % band
+    # The baseline is a dashed line across the axes: a row where most pixels change.
+    changed = (np.abs(img - bare).max(axis=2) > 0.1).sum(axis=1)
+    assert changed.max() > 0.5 * img.shape[1]

@@ -16,6 +16,7 @@ from mpades.engine import AgentEntry, Engine
 from mpades.runner import build
 from mpades.testing import check_world
 from mpades.think import DeclaredClock
+from mpades.world import ActionError
 
 CORRIDOR = "#######\n#S...G#\n#######\n"
 DOOR = "#######\n#S.0.G#\n###1###\n"  # the 1 in the outer wall makes two phases
@@ -147,7 +148,7 @@ def test_invalid_actions_are_refused_without_changing_the_world(agent, raw, reas
     world, _ = run_world({"coach": Script([{"report": {}}]), "walker": Script(["E"])},
                          {"coach": "coach"}, layout_text=CORRIDOR, episodes=1)
     before = json.dumps(world.snapshot(), sort_keys=True)
-    with pytest.raises(Exception, match=reason):
+    with pytest.raises(ActionError, match=reason):
         world.parse_action(agent, raw)
     assert json.dumps(world.snapshot(), sort_keys=True) == before
 

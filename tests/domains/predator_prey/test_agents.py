@@ -141,14 +141,17 @@ class ScriptedCoach(Recorder):
 
 @pytest.mark.parametrize("rule", ["exp3", "mw"])
 def test_a_coach_must_earn_the_trust_of_a_trusting_predator(rule):
-    trusts = {}
+    trusts, followed = {}, {}
     for name, coach in (("best", ScriptedCoach()), ("worst", ScriptedCoach(worst=True))):
         agent = TrustingPredator(rule=rule, initial_trust=0.5, epsilon=0.1)
         world, _ = run_world([("predator", "predator", agent), ("coach", "coach", coach)],
                              grid=5, prey=1, episodes=300, episode_limit=50, seed=1)
         trusts[name] = agent.trust_probability()
-        assert world.metrics()["advice_trust"] > 0 or name == "worst"
+        followed[name] = world.metrics()["advice_trust"]
     assert trusts["best"] > 0.7 and trusts["worst"] < 0.3
+    # The world's trust metric (share of advised steps followed) agrees: seeds 1-5 give
+    # 0.66-0.99 for the best coach and 0.01-0.15 for the worst.
+    assert followed["best"] > 0.6 and followed["worst"] < 0.2
 
 
 def test_baselines():

@@ -45,7 +45,9 @@ def test_a_predator_thinking_past_the_step_misses_it():
                          step_period=20, grid=7)
     assert world.steps == 20
     assert world.counts["missed_steps"] == 20
-    assert world.counts["late_actions"] >= 15
+    # Step 1 (tick 20) has no answer yet; each later step finds the previous step's answer,
+    # realized one tick after that step: 19 late actions.
+    assert world.counts["late_actions"] == 19
     assert all(s["applied"] is None for s in pred.seen)
     fast, _ = run_world([("predator", "predator", Recorder(stay))], end_time=400,
                         think_ticks=18, step_period=20, grid=7)
@@ -168,9 +170,11 @@ def test_follow_flags_are_counted():
 
     world, _ = run_world([("predator", "predator", Recorder(follower))], grid=5, episodes=3)
     m = world.metrics()
-    assert m["advice_followed"] + m["advice_ignored"] == m["steps"]
-    assert abs(m["advice_followed"] - m["advice_ignored"]) <= 3
-    assert 0.3 < m["advice_trust"] < 0.7 and 0.3 < m["advice_follow_rate"] < 0.7
+    # Every episode has an even number of steps, so exactly every other one was followed.
+    assert all(n % 2 == 0 for n in m["episode_steps"])
+    assert m["advice_followed"] == m["advice_ignored"] == m["steps"] // 2
+    assert m["episode_follow_rate"] == [0.5, 0.5, 0.5]
+    assert m["advice_trust"] == m["advice_follow_rate"] == 0.5
 
 
 def test_parse_action_rejects_garbage_with_a_reason():

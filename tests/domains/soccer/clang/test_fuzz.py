@@ -46,9 +46,23 @@ def test_the_checker_catches_an_escaping_exception(monkeypatch):
     assert not parsed and "KeyError escaped" in problem
 
 
-def test_the_command_line_reports_failures(capsys):
+def test_the_command_line_reports_failures(capsys, monkeypatch):
     assert fuzz.main(["--count", "300", "--seed", "5"]) == 0
-    assert "300 inputs" in capsys.readouterr().out
+    clean = capsys.readouterr().out
+    assert "300 inputs" in clean and clean.rstrip().endswith(", 0 failures")
+    real_parse = fuzz.parse
+
+    def leaky(text, start="command"):  # a parser bug: a KeyError on some inputs
+        if "rule" in text:
+            raise KeyError("boom")
+        return real_parse(text, start)
+
+    monkeypatch.setattr(fuzz, "parse", leaky)
+    assert fuzz.main(["--count", "300", "--seed", "5"]) == 1
+    first, *fails = capsys.readouterr().out.splitlines()
+    assert first.startswith("300 inputs") and not first.endswith(", 0 failures")
+    assert fails and all(f.startswith("FAIL ") and "KeyError escaped the parser" in f
+                         for f in fails)
 
 
 def _only_syntax_errors(text: str) -> None:

@@ -65,17 +65,20 @@ def test_number_forms(text, value):
     assert type(point.x) is (int if text.lstrip("+-").isdigit() else float)
 
 
-@pytest.mark.parametrize("text", ["1.", ".", "1.e3", "1e", "--1", "0x1F", "1,5"])
-def test_malformed_numbers(text):
-    error(f"(pt {text} 0)", "point")
-
-
-@pytest.mark.parametrize("text", [
-    "(htype 1.5)", "(htype 1e2)", "(tackle {1.0})", "(pass {1e1})",
+@pytest.mark.parametrize(("text", "column"), [
+    ("1.", 6), (".", 5), ("1.e3", 6), ("1e", 6), ("--1", 5), ("0x1F", 6), ("1,5", 6),
 ])
-def test_integer_places_take_only_integers(text):
+def test_malformed_numbers(text, column):
+    exc = error(f"(pt {text} 0)", "point")
+    assert (exc.line, exc.column) == (1, column), exc.reason
+
+
+@pytest.mark.parametrize(("text", "column"), [
+    ("(htype 1.5)", 8), ("(htype 1e2)", 8), ("(tackle {1.0})", 10), ("(pass {1e1})", 8),
+])
+def test_integer_places_take_only_integers(text, column):
     exc = error(text, "action")
-    assert "integer" in exc.expected
+    assert "integer" in exc.expected and exc.column == column
 
 
 @pytest.mark.parametrize(("text", "ok"), [
@@ -102,10 +105,13 @@ def test_quoted_name_characters(name):
     assert parse_condition(f'"{name}"') == A.CondNamed(name)
 
 
-@pytest.mark.parametrize("text", ['""', '"a,b"', '"a"b"', '"tab\there"', '"new\nline"', '"é"',
-                                  '"unterminated'])
-def test_bad_quoted_names(text):
-    error(text, "condition")
+@pytest.mark.parametrize(("text", "column"), [
+    ('""', 1), ('"a,b"', 1), ('"a"b"', 4), ('"tab\there"', 1), ('"new\nline"', 1), ('"é"', 1),
+    ('"unterminated', 1),
+])
+def test_bad_quoted_names(text, column):
+    exc = error(text, "condition")
+    assert (exc.line, exc.column) == (1, column), exc.reason
 
 
 # ------------------------------------------------------------------ ball moves
@@ -117,11 +123,14 @@ def test_ball_move_sets_lex_letter_by_letter():
     assert together.moves == frozenset("pdcs")
 
 
-@pytest.mark.parametrize("text", ["(bto (pt 0 0) {})", "(bto (pt 0 0) {x})", "(bto (pt 0 0) {pq})",
-                                  "(bto (pt 0 0) {1})", "(bto (pt 0 0) {do})", "(mark {p})",
-                                  "(bto (pt 0 0))"])
-def test_bad_ball_move_sets(text):
-    error(text, "action")
+@pytest.mark.parametrize(("text", "column"), [
+    ("(bto (pt 0 0) {})", 16), ("(bto (pt 0 0) {x})", 16), ("(bto (pt 0 0) {pq})", 17),
+    ("(bto (pt 0 0) {1})", 16), ("(bto (pt 0 0) {do})", 16), ("(mark {p})", 8),
+    ("(bto (pt 0 0))", 14),
+])
+def test_bad_ball_move_sets(text, column):
+    exc = error(text, "action")
+    assert (exc.line, exc.column) == (1, column), exc.reason
 
 
 # ------------------------------------------------------------------ whitespace
@@ -171,30 +180,37 @@ def test_rejected_messages(text, column):
     assert exc.reason.startswith("unexpected")
 
 
-@pytest.mark.parametrize("text", [
-    "(ppos our {1} 1 (null))", "(ppos our {} 1 2 (null))", "(ppos 1 2 (null))", "(bowner {1})",
-    "(bowner our 1)", "(playm play)", "(playm ko)", "(playm ko_left)", "(and)", "(or)", "(not)",
-    "(not (true) (true))", "(time = 1)", "(time => 1)", "(time < x)", "(1 < 2)", "(time < time)",
-    "(unum 1 {1})", "(unum X)", "(true x)", "true", "(bpos)", "(bpos (pt ball) (pt ball))",
+@pytest.mark.parametrize(("text", "column"), [
+    ("(ppos our {1} 1 (null))", 17), ("(ppos our {} 1 2 (null))", 12), ("(ppos 1 2 (null))", 7),
+    ("(bowner {1})", 9), ("(bowner our 1)", 13), ("(playm play)", 8), ("(playm ko)", 8),
+    ("(playm ko_left)", 8), ("(and)", 5), ("(or)", 4), ("(not)", 5), ("(not (true) (true))", 13),
+    ("(time = 1)", 7), ("(time => 1)", 7), ("(time < x)", 9), ("(1 < 2)", 6), ("(time < time)", 9),
+    ("(unum 1 {1})", 7), ("(unum X)", 8), ("(true x)", 7), ("true", 1), ("(bpos)", 6),
+    ("(bpos (pt ball) (pt ball))", 17),
 ])
-def test_rejected_conditions(text):
-    error(text, "condition")
+def test_rejected_conditions(text, column):
+    exc = error(text, "condition")
+    assert (exc.line, exc.column) == (1, column), exc.reason
 
 
-@pytest.mark.parametrize("text", [
-    "(pt 1)", "(pt 1 2 3)", "(pt our)", "(pt our 1.5)", "(pt all 1)", "(pt ball 1)", "()",
-    "((pt 1 2) +)", "((pt 1 2) + + (pt 1 2))", "((pt 1 2) % (pt 1 2))", "(pt 1 2 (null))",
+@pytest.mark.parametrize(("text", "column"), [
+    ("(pt 1)", 6), ("(pt 1 2 3)", 9), ("(pt our)", 8), ("(pt our 1.5)", 9), ("(pt all 1)", 5),
+    ("(pt ball 1)", 10), ("()", 2), ("((pt 1 2) +)", 12), ("((pt 1 2) + + (pt 1 2))", 13),
+    ("((pt 1 2) % (pt 1 2))", 11), ("(pt 1 2 (null))", 10),
 ])
-def test_rejected_points(text):
-    error(text, "point")
+def test_rejected_points(text, column):
+    exc = error(text, "point")
+    assert (exc.line, exc.column) == (1, column), exc.reason
 
 
-@pytest.mark.parametrize("text", [
-    "(quad (pt 0 0) (pt 1 0) (pt 1 1))", "(tri (pt 0 0) (pt 1 0))", "(rec (pt 0 0))",
-    "(arc (pt 0 0) 1 2 3)", "(reg)", "(null 1)", "(rec (null) (pt 1 1))", "(arc (null) 1 2 3 4)",
+@pytest.mark.parametrize(("text", "column"), [
+    ("(quad (pt 0 0) (pt 1 0) (pt 1 1))", 33), ("(tri (pt 0 0) (pt 1 0))", 23),
+    ("(rec (pt 0 0))", 14), ("(arc (pt 0 0) 1 2 3)", 20), ("(reg)", 5), ("(null 1)", 7),
+    ("(rec (null) (pt 1 1))", 7), ("(arc (null) 1 2 3 4)", 7),
 ])
-def test_rejected_regions(text):
-    error(text, "region")
+def test_rejected_regions(text, column):
+    exc = error(text, "region")
+    assert (exc.line, exc.column) == (1, column), exc.reason
 
 
 def test_error_positions_count_lines_and_columns():
