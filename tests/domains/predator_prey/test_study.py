@@ -40,5 +40,12 @@ def test_quick_variant_runs_and_reports(tmp_path):
     assert rep.returncode == 0, rep.stderr
     report = json.loads(rep.stdout)
     assert report["runs"]["failed"] == 0 and report["runs"]["missing"] == 0
-    assert {c["id"] for c in report["claims"]} >= {"C1", "C2", "C5"}
+    verdicts = {c["id"]: c for c in report["claims"]}
+    assert set(verdicts) == {c.id for c in load_study(STUDY).claims}
+    # What 3 seeds show reliably: the quick variant run on seed triples 0-2, 3-5, ..., 27-29
+    # reproduced C3c in all ten; C1, C1-naive, C2 and C4a in nine, each with p < 0.02 in all
+    # ten; C5 in 8, C3b in 7, C3a in 5, C4b in 4 -- those four are left to the full study.
+    assert verdicts["C3c"]["reproduced"]
+    for claim in ("C1", "C1-naive", "C2", "C4a", "C3c"):
+        assert verdicts[claim]["statistic"] == "welch_p" and verdicts[claim]["value"] < 0.05, claim
     assert (out / "figure_s1_c1_c2_actions.png").exists()
