@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import os
+import statistics
+import subprocess
+import sys
 import time
+from contextlib import contextmanager
 
 import pytest
 
@@ -103,29 +108,59 @@ def test_replay_of_a_different_run_is_refused(tmp_path):
         run(longer)
 
 
-def _cpu_hog():
-    import subprocess
-    import sys
+class TimedBurner(ScriptAgent):
+    """Burns 20 ms of CPU a cycle and records each cycle's wall and CPU time."""
 
-    return subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    def __init__(self):
+        super().__init__()
+        self.wall: list[float] = []
+        self.cpu: list[float] = []
+
+    def think(self, ctx, sensation):
+        wall, cpu = time.perf_counter(), time.thread_time()
+        burn_cpu(0.02)
+        self.wall.append(time.perf_counter() - wall)
+        self.cpu.append(time.thread_time() - cpu)
+        ctx.act("b")
 
 
-def test_load_changes_neither_replayed_digests_nor_measured_statistics(tmp_path):
-    # 0.5 ms of CPU x 10 = 5 ticks, well inside the 10-tick sensing period
+@contextmanager
+def _hog_on_this_core():
+    """A busy loop pinned to the core this process is pinned to, for the ``with`` block."""
+    mask = os.sched_getaffinity(0)
+    core = min(mask)
+    hog = subprocess.Popen([sys.executable, "-c", "while True: pass"],
+                           preexec_fn=lambda: os.sched_setaffinity(0, {core}))
+    os.sched_setaffinity(0, {core})
+    try:
+        yield
+        assert hog.poll() is None, "the CPU hog must still be running"
+    finally:
+        os.sched_setaffinity(0, mask)
+        hog.kill()
+        hog.wait()
+
+
+def test_a_load_on_the_same_core_slows_the_wall_clock_but_not_the_think_ticks():
+    # 20 ms of CPU x 10 = 20 ticks (21 when rounding up) in a 90-tick sensing gap
+    quiet_agent, loaded_agent = TimedBurner(), TimedBurner()
+    quiet = _measured_ticks(quiet_agent, cpu_scale=10.0)
+    with _hog_on_this_core():
+        loaded = _measured_ticks(loaded_agent, cpu_scale=10.0)
+    assert quiet["cycles"] == loaded["cycles"] == 5
+    # The hog really shares the core: a loaded cycle takes at least 1.5x its CPU time...
+    wall, cpu = statistics.median(loaded_agent.wall), statistics.median(loaded_agent.cpu)
+    assert wall >= 1.5 * cpu, (wall, cpu)
+    # ...yet it costs the ticks of a quiet one (a wall clock would count about 40).
+    assert 20 <= quiet["p50_ticks"] <= 22
+    assert abs(loaded["p50_ticks"] - quiet["p50_ticks"]) <= 2
+
+
+def test_a_measured_run_replays_exactly_under_load_on_the_same_core(tmp_path):
     cfg = _bench_config({"mode": "measured", "cpu_scale": 10.0}, trace=True)
     quiet = run(cfg, tmp_path / "quiet")
     replay_cfg = _bench_config({"mode": "replay", "trace": str(tmp_path / "quiet")})
-    hogs = [_cpu_hog(), _cpu_hog()]  # both cores busy
-    try:
-        loaded = run(cfg, tmp_path / "loaded")
+    with _hog_on_this_core():
         replayed = run(replay_cfg)
-    finally:
-        for h in hogs:
-            h.kill()
-            h.wait()
     assert replayed["digest"] == quiet["digest"]
-    # CPU time, not wall time: a loaded machine thinks as long as an idle one
-    q, ld = quiet["think"]["burn-0"], loaded["think"]["burn-0"]
-    # The median is the statistic to compare: rare outlier cycles (tens of ms of CPU,
-    # seen in quiet and loaded runs alike) outlast a period and change the cycle count.
-    assert abs(ld["p50_ticks"] - q["p50_ticks"]) <= 2
+    assert replayed["think"]["burn-0"]["total_ticks"] == quiet["think"]["burn-0"]["total_ticks"]
