@@ -1,14 +1,24 @@
-"""CLang throughput: messages parsed per second on a realistic mix.
+"""CLang throughput on a realistic mix: parsing, printing and the rule base.
 
-Run with ``.venv/bin/python -m pytest tests/benchmarks/test_clang_bench.py
---benchmark-only --benchmark-enable``.  The mix is one coach's game
-(:data:`domains.soccer.clang.samples.SESSION`: 30 messages, about a third
-definitions, a third rule switches, the rest deletes, info/advice, meta and
-freeform).  The target is at least 5,000 messages per second; the figure is
-taken from the fastest round, which is the least disturbed by other load.
+The mix is one coach's game (:data:`domains.soccer.clang.samples.SESSION`: 30
+messages, about a third definitions, a third rule switches, the rest deletes,
+info/advice, meta and freeform).  Targets: at least 5,000 messages parsed per
+second, the mix and its longest messages (define with definerule) alike;
+50,000 printed per second; the advice for a whole team (11 players, every rule
+on) 1,000 times per second, a thousandth of a 100 ms server cycle each.
+
+Figures are taken from the fastest round, the least disturbed by other load.
+That makes them stable even on a busy machine, so a light form of each (the
+fastest of 30 rounds, plain ``time.perf_counter``) runs with ``make test``; the
+pytest-benchmark forms run with ``make bench``.
 """
 
 from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import pytest
 
 from domains.soccer.clang.parser import parse
 from domains.soccer.clang.printer import to_clang
@@ -16,42 +26,25 @@ from domains.soccer.clang.rules import RuleBase
 from domains.soccer.clang.samples import SESSION
 from domains.soccer.clang.state import Snapshot
 
-TARGET = 5_000  # messages per second
+PARSE_TARGET = 5_000  # messages per second
+PRINT_TARGET = 50_000  # messages per second
+TEAM_TARGET = 1_000  # whole-team advice look-ups per second
 
 DEFINES = tuple(m for m in SESSION if "definerule" in m)
+TREES = [parse(text) for text in SESSION]  # also builds the parser outside any timing
 
 
-def _parse_all(messages):
+def _parse_all(messages) -> None:
     for text in messages:
         parse(text)
 
 
-def _per_second(benchmark, count: int) -> float:
-    rate = count / benchmark.stats.stats.min
-    benchmark.extra_info["messages_per_second"] = round(rate)
-    return rate
+def _print_all() -> None:
+    for tree in TREES:
+        to_clang(tree)
 
 
-def test_parse_realistic_mix(benchmark):
-    parse(SESSION[0])  # build the parser outside the timing
-    benchmark(_parse_all, SESSION)
-    assert _per_second(benchmark, len(SESSION)) >= TARGET
-
-
-def test_parse_rule_definitions_only(benchmark):
-    """The longest messages of the mix (define with definerule), on their own."""
-    parse(SESSION[0])
-    benchmark(_parse_all, DEFINES)
-    _per_second(benchmark, len(DEFINES))
-
-
-def test_print_realistic_mix(benchmark):
-    trees = [parse(text) for text in SESSION]
-    benchmark(lambda: [to_clang(t) for t in trees])
-    _per_second(benchmark, len(trees))
-
-
-def test_advice_for_a_whole_team(benchmark):
+def _team_advice() -> Callable[[], object]:
     """directives_for every player of a team, with every rule of the mix on."""
     base = RuleBase()
     for text in SESSION[:-1]:  # all but the final (delete all)
@@ -62,5 +55,39 @@ def test_advice_for_a_whole_team(benchmark):
         our={u: (-45.0 + 8 * u, (-1) ** u * 3.0 * u) for u in range(1, 12)},
         opp={u: (45.0 - 8 * u, (-1) ** u * 2.5 * u) for u in range(1, 12)},
     )
-    benchmark(lambda: [base.directives_for(state, u) for u in range(1, 12)])
-    benchmark.extra_info["teams_per_second"] = round(1 / benchmark.stats.stats.min)
+    return lambda: [base.directives_for(state, u) for u in range(1, 12)]
+
+
+CASES = {  # name: (make the timed function, items per call, target per second)
+    "parse_mix": (lambda: lambda: _parse_all(SESSION), len(SESSION), PARSE_TARGET),
+    "parse_definitions": (lambda: lambda: _parse_all(DEFINES), len(DEFINES), PARSE_TARGET),
+    "print_mix": (lambda: _print_all, len(TREES), PRINT_TARGET),
+    "team_advice": (_team_advice, 1, TEAM_TARGET),
+}
+
+
+def _fastest(fn: Callable[[], object], rounds: int = 30) -> float:
+    best = float("inf")
+    for _ in range(rounds):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_light_rate_reaches_its_target(case: str) -> None:
+    make, items, target = CASES[case]
+    fn = make()
+    fn()  # warm up: the first calls fill caches
+    rate = items / _fastest(fn)
+    assert rate >= target, f"{case}: {rate:,.0f}/s, target {target:,}/s"
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_bench_rate(benchmark, case: str) -> None:
+    make, items, target = CASES[case]
+    benchmark(make())
+    rate = items / benchmark.stats.stats.min
+    benchmark.extra_info["per_second"] = round(rate)
+    assert rate >= target, f"{case}: {rate:,.0f}/s, target {target:,}/s"
