@@ -9,6 +9,12 @@ is everything the coach does with them: sort them into sequences, map them to
 abstract states, count the changes of abstract state, infer the MDP from the
 region templates, solve it and phrase the advice (:func:`coach.maze.learn_maze`).
 Reading the same states from a JSON Lines log is timed separately.
+
+On demand only: on an idle machine 10^6 transitions take under a second, but
+under the load of other jobs on this 2-core machine they took 9.7-12.4 s, and a
+light form (10^5 transitions, budget 1 s) took 0.70-0.83 s, most of it the
+fixed cost of inferring and solving the abstract MDP: too close to gate
+``make test``.
 """
 
 from __future__ import annotations

@@ -4,6 +4,12 @@ Run with ``make bench`` (or ``pytest tests/benchmarks --benchmark-only --benchma
 The workload is that of ``mpades bench kernel``: N agents each sensed every 10
 ticks (first at 10), sense latency 1, declared think time 2, one action per
 cycle with act latency 1, the world counting realized actions, to tick T.
+
+On demand only: the ratio targets (2.5x and 1.5x SimPy) have margins of 6 and
+10 % on an idle machine, and on this 2-core machine under the load of other
+jobs a light form (N=100, T=10,000, best of 7 interleaved rounds) measured
+2.19-3.80x and 1.60-1.94x in six tries, and shorter runs (T=2,000, best of
+25) 2.95-5.19x: too noisy to gate ``make test``.
 """
 
 from __future__ import annotations
@@ -49,21 +55,27 @@ def test_simpy_and_mpades_count_the_same_cycles():
     assert simpy_kernel(10, 2000)["cycles"] == bench_kernel(10, 2000)["cycles"] == 10 * 199
 
 
+CYCLES = N * (T // 10 - 1)  # sensed at 10, 20, ..., T-10; the one at T acts after T
+
+
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_simpy(benchmark):
-    benchmark.pedantic(simpy_kernel, args=(N, T), rounds=3, iterations=1)
+    result = benchmark.pedantic(simpy_kernel, args=(N, T), rounds=3, iterations=1)
+    assert result["cycles"] == CYCLES
 
 
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_mpades_no_digest(benchmark):
-    benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": False}, rounds=3,
-                       iterations=1)
+    result = benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": False}, rounds=3,
+                                iterations=1)
+    assert result["cycles"] == CYCLES
 
 
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_mpades_digest(benchmark):
-    benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": True}, rounds=3,
-                       iterations=1)
+    result = benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": True}, rounds=3,
+                                iterations=1)
+    assert result["cycles"] == CYCLES
 
 
 def _best(fn, rounds=3):

@@ -2,6 +2,10 @@
 
 Targets on this 2-core machine: speedup >= 1.7x with equal digests; host
 round trip under 100 microseconds for small messages.
+
+On demand only: a speedup needs a second idle core, which a loaded machine
+does not have (the speedup then falls to about 1.0x), so no light form can
+hold the target in ``make test``.
 """
 
 from __future__ import annotations
