@@ -49,8 +49,10 @@ def test_say_and_hear_wrappers():
     assert heard == A.Hear(120, "right", 70, A.RuleMsg((A.Activation(True, A.IdList(("r1",))),)))
     assert parse("(hear 1 online_coach_left 0 (delete all))").side == "left"
     assert unwrap(heard) == heard.message
-    with pytest.raises(ClangSyntaxError):
+    with pytest.raises(ClangSyntaxError) as err:  # a bare message has no wrapper
         parse("(say (delete all))", "message")
+    assert (err.value.line, err.value.column) == (1, 2)
+    assert err.value.reason.startswith("unexpected 'say'")
 
 
 RULES = [
