@@ -33,6 +33,7 @@ import gzip
 import io
 import math
 import os
+from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 from typing import IO
@@ -141,6 +142,21 @@ def rename_log_file(path: Path, state: GameState, coach_names: tuple[str, str], 
     new = path.with_name(dated + tns + suffix + (".gz" if path.suffix == ".gz" else ""))
     os.replace(path, new)
     return new
+
+
+def _cpp_quoted(text: str) -> str:
+    """``std::quoted`` output: in double quotes, with ``\\`` and ``"`` escaped."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def team_graphic_text(side: str, x: int, y: int, xpm: Sequence[str]) -> str:
+    """``(team_graphic_l (X Y "W H C CPP" "colour" ... "row" ...)`` (``serializeTeamGraphic``):
+    the XPM header normalised to four integers, tabs turned into spaces, each line quoted.
+    The server opens two parentheses and closes one; so does this text."""
+    head = " ".join(str(int(v)) for v in xpm[0].split()[:4])
+    lines = [head, *xpm[1:]]
+    body = " ".join(_cpp_quoted(line.replace("\t", " ")) for line in lines)
+    return f"(team_graphic_{side} ({x} {y} {body})"
 
 
 def team_line(state: GameState) -> str:
@@ -272,6 +288,11 @@ class RcgWriter:
         """``(msg T BOARD "TEXT")`` with newlines turned into spaces (``DispSenderLoggerV4::sendMsg``)."""
         self._out.write(f'(msg {time} {board} "{text.replace(chr(10), " ")}")\n')
 
+    def write_team_graphic(self, time: int, side: str, x: int, y: int, xpm: Sequence[str]) -> None:
+        """A team-graphic tile as the forced message the server logs for it (see
+        :func:`team_graphic_text`)."""
+        self.write_msg(time, team_graphic_text(side, x, y, xpm))
+
     # --- the end ---------------------------------------------------------------------------------
 
     def close(self, state: GameState, coach_names: tuple[str, str] = ("", "")) -> Path | None:
@@ -323,4 +344,4 @@ def state_from_show(show: RcgShow, play_mode: PlayMode = PlayMode.play_on) -> Ga
 
 
 __all__ = ["state_from_show", "RcgWriter", "RcgError", "RcgLog", "RcgPlayer", "RcgShow", "RcgTeam", "read_rcg",
-           "team_line", "team_name_score", "visible_angle_text", "MSG_BOARD", "LOG_BOARD"]
+           "team_line", "team_name_score", "team_graphic_text", "visible_angle_text", "MSG_BOARD", "LOG_BOARD"]

@@ -18,6 +18,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from domains.soccer.params import PLAYER_PARAM_SPECS, SERVER_PARAM_SPECS
 from domains.soccer.server.field import PLAYMODE_BY_NAME
 from domains.soccer.server.hetero import PRINTED_FIELDS, HeteroType
@@ -89,6 +91,21 @@ class RcgLog:
     play_modes: list[tuple[int, str]] = field(default_factory=list)
     teams: list[RcgTeam] = field(default_factory=list)
     messages: list[tuple[int, int, str]] = field(default_factory=list)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The shows as arrays for learning: ``time`` (N,), ``ball`` (N, 4), ``pos``/``vel``
+        (N, 22, 2), ``body``/``neck``/``stamina`` (N, 22) in log units (degrees), ``state`` and
+        ``type_id`` (N, 22) ints, ``play_mode`` (N,) names."""
+        players = np.array([[(p.x, p.y, p.vx, p.vy, p.body, p.neck, p.stamina, p.state, p.type_id)
+                             for p in show.players] for show in self.shows]).reshape(-1, 22, 9)
+        return {
+            "time": np.array([show.time for show in self.shows], dtype=np.int64),
+            "ball": np.array([show.ball for show in self.shows]).reshape(-1, 4),
+            "pos": players[:, :, 0:2], "vel": players[:, :, 2:4],
+            "body": players[:, :, 4], "neck": players[:, :, 5], "stamina": players[:, :, 6],
+            "state": players[:, :, 7].astype(np.int64), "type_id": players[:, :, 8].astype(np.int64),
+            "play_mode": np.array([show.play_mode for show in self.shows]),
+        }
 
 
 _N = r"([^\s()]+)"

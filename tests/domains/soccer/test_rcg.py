@@ -119,6 +119,10 @@ def test_cycles_modes_teams_unconnected_and_the_end(tmp_path):
     assert p.point == (10.1235, -3.0) and p.focus == ("r", 2) and p.state == 0x9
     assert log.shows[0].players[1].x == -6 and log.shows[0].players[12].x == 6
     assert log.messages[-1] == (6000, 1, "(result 202403251230 HELIOS_base_1-vs-opp_0)")
+    arrays = log.arrays()
+    assert arrays["pos"].shape == (4, 22, 2) and arrays["time"].tolist() == [0, 1, 2, 6000]
+    assert arrays["pos"][0, 0].tolist() == [-50.0, 0.0] and arrays["state"][0, 0] == 0x9
+    assert arrays["pos"][0, 11].tolist() == [3.0, -37.0] and arrays["play_mode"][1] == "play_on"
 
 
 def test_fixed_name_is_kept_and_gz_compression(tmp_path):
@@ -229,3 +233,12 @@ def test_reader_accepts_older_show_forms():
     show = parse_show(old)
     assert show.players[1].capacity is None and len(show.players[1].counts) == 11
     assert show.players[1].focus == ("l", 11)
+
+
+def test_team_graphic_message():
+    out = io.StringIO()
+    w = writer(out)
+    w.write_team_graphic(0, "l", 3, 1, ["8  8 2 1", "a c #ffffff", "b\tc #000000"] + ["abababab"] * 8)
+    last = out.getvalue().split("\n")[-2]
+    assert last == ('(msg 0 1 "(team_graphic_l (3 1 "8 8 2 1" "a c #ffffff" "b c #000000" '
+                    + " ".join(['"abababab"'] * 8) + ')")')  # sic: the server closes one paren
