@@ -36,15 +36,15 @@ class PoolError(RuntimeError):
 
 def _worker_main(conn: Connection) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when workers stop
-    conn.send_bytes(READY)
-    while True:
-        try:
+    try:
+        conn.send_bytes(READY)
+        while True:
             msg = conn.recv_bytes()
-        except (EOFError, OSError):
-            return
-        if not msg:  # the stop message
-            return
-        conn.send_bytes(execute(msg.decode("utf-8")).encode("utf-8"))
+            if not msg:  # the stop message
+                return
+            conn.send_bytes(execute(msg.decode("utf-8")).encode("utf-8"))
+    except (EOFError, OSError):  # the parent is gone (killed, or closed our pipe): leave quietly
+        return
 
 
 @dataclass

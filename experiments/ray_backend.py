@@ -6,12 +6,14 @@ the local pool), so a run's digest does not depend on where it ran.  At most
 since submission approximates run time for the per-run timeout, and an
 interrupt loses at most those.  A Ray instance this backend started is shut
 down on close; one that was already running (``ray.init`` by the caller) is
-left alone.
+left alone.  A local instance listens on 127.0.0.1 only and ignores
+``RAY_ADDRESS`` (see :func:`mpades.hosts.ray_host.init_ray`).
 """
 
 from __future__ import annotations
 
 import json
+import sys
 import time
 from collections import deque
 from collections.abc import Iterable, Iterator
@@ -53,10 +55,13 @@ class RayPool:
     def __enter__(self) -> RayPool:
         ray = self._ray = _import_ray()
         if not ray.is_initialized():
+            from mpades.hosts.ray_host import init_ray
+
             if self.address:
-                ray.init(address=self.address)
+                said = init_ray(self.address)
             else:
-                ray.init(num_cpus=self.workers, include_dashboard=False)
+                said = init_ray(None, num_cpus=self.workers, include_dashboard=False)
+            print(f"mpades: {said}", file=sys.stderr)
             self._started = True
         return self
 

@@ -47,7 +47,6 @@ Every error is one line naming the file and the field.
 from __future__ import annotations
 
 import re
-import tomllib
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, Literal, TypeVar
@@ -55,7 +54,7 @@ from typing import Any, Literal, TypeVar
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from mpades.bundled import BundledFiles
-from mpades.config import format_validation_error
+from mpades.config import TomlError, format_validation_error, read_toml
 
 NAME = r"^[A-Za-z0-9_.-]+$"
 REDUCTIONS = ("value", "mean", "last", "first", "auc", "sum", "min", "max")
@@ -395,13 +394,10 @@ def resolve_study_path(spec: str | Path) -> Path:
 
 def _read_toml(path: Path, what: str) -> dict[str, Any]:
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise StudyError(f"study error: {path}: cannot read {what}: {exc.strerror}") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise StudyError(f"study error: {path}: invalid TOML: {exc}") from None
+        return read_toml(path)
+    except TomlError as exc:
+        detail = str(exc).replace("cannot read:", f"cannot read {what}:", 1)
+        raise StudyError(f"study error: {path}: {detail}") from None
 
 
 def parse_study(data: dict[str, Any], source: str = "<study>", base_dir: Path | None = None) -> Study:

@@ -27,7 +27,7 @@ from experiments.execute import DONE, make_task
 from experiments.metrics import source_of
 from experiments.plan import Plan
 from experiments.pool import LocalPool
-from experiments.store import ResultStore
+from experiments.store import ResultStore, SweepLock
 from experiments.study import figure_sources
 
 Backend = Literal["local", "ray"]
@@ -80,7 +80,8 @@ def run_sweep(
     """Execute the runs of ``plan`` not yet recorded in ``db``; record each as it finishes.
 
     ``timeout_s`` (default: the study's) bounds one run's wall-clock time.
-    Raises :class:`~experiments.store.StoreError` for an unusable database,
+    Raises :class:`~experiments.store.StoreError` for an unusable database
+    or one another sweep is running on,
     :class:`~experiments.ray_backend.RayUnavailable` if Ray is asked for but
     missing; ``KeyboardInterrupt`` stops the workers and propagates, with
     every finished run already recorded.
@@ -91,7 +92,7 @@ def run_sweep(
                      | set(figure_sources(study)))
     timeout = timeout_s if timeout_s is not None else study.timeout_s
     console = console or Console(stderr=True)
-    with ResultStore(db) as store:
+    with SweepLock(db), ResultStore(db) as store:
         recorded = store.statuses()
         skip = {DONE} if retry_failed else {DONE, "failed"}
         todo = [r for r in plan.runs if recorded.get(r.run_key) not in skip]

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
+import threading
 from collections.abc import Sequence
 
 from mpades.plugins import command_entry_points
@@ -20,6 +22,16 @@ EXIT_USAGE = 2
 
 class UserError(Exception):
     """A mistake in the user's input: printed as one line, exit code 2."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (as from ``timeout`` or ``kill``): unwinds exactly like Ctrl-C, so a run
+    writes its summary and trace footer and a sweep stops its workers."""
+
+
+def _on_sigterm(signum: int, frame: object) -> None:
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)  # one is enough: let the clean-up finish
+    raise Terminated(f"terminated by signal {signum}")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -59,9 +71,23 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    # Like `python -m`, resolve "module:Class" names in configs from the working directory.
+    # Resolve "module:Class" names in configs from the working directory too -- but
+    # last, so a stray rich.py or json.py there never shadows a real module.
     if "" not in sys.path and "." not in sys.path:
-        sys.path.insert(0, "")
+        sys.path.append("")
+    # Only the main thread may set handlers; only an unset handler is replaced.
+    catch = (threading.current_thread() is threading.main_thread()
+             and signal.getsignal(signal.SIGTERM) == signal.SIG_DFL)
+    if catch:
+        signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        return _dispatch(argv)
+    finally:
+        if catch:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _dispatch(argv: list[str]) -> int:
     first = next((a for a in argv if not a.startswith("-")), None)
     parser = build_parser(first)
     args = parser.parse_args(argv)
@@ -70,6 +96,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UserError as exc:
         print(f"mpades {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except Terminated:
+        print("mpades: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print("mpades: interrupted", file=sys.stderr)
         return 130

@@ -67,6 +67,7 @@ def _print_json(data: Any) -> None:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from mpades.config import ConfigError, load_config, parse_config
+    from mpades.hosts import HostError
     from mpades.profile_view import render_think_table
     from mpades.runner import run
     from mpades.think import ReplayError
@@ -93,17 +94,18 @@ def cmd_run(args: argparse.Namespace) -> int:
         if args.json:  # every error, machine-readable, on stdout; the lines on stderr
             _print_json({"status": "config error", "error": str(exc), "errors": exc.errors})
         raise UserError(str(exc)) from None
-    except ReplayError as exc:
+    except (ReplayError, HostError) as exc:
         raise UserError(str(exc)) from None
     except Exception as exc:  # a bug in a world or agent: show it, keep what was written
         if args.debug:
             traceback.print_exc()
-        print(f"mpades run: failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+        print(f"mpades run: failed: {type(exc).__name__}: {exc}"[:2000], file=sys.stderr)
         at = user_frame(exc)
         if at:
             print(f"  at {at}", file=sys.stderr)
         hint = "" if args.debug else "; --debug shows the full traceback"
-        print(f"  summary and trace so far in {out}{hint}", file=sys.stderr)
+        if (out / "summary.json").exists():
+            print(f"  summary and trace so far in {out}{hint}", file=sys.stderr)
         return 1
     for line in summary["notes"]:
         print(line, file=sys.stderr)
@@ -188,20 +190,29 @@ def _print_bench(result: dict[str, Any], as_json: bool) -> None:
 
 
 def _load_summary(path: str) -> dict[str, Any]:
+    from mpades.profile_view import summary_problem
+
     p = Path(path)
     if p.is_dir():
         p = p / "summary.json"
     try:
-        data = json.loads(p.read_text())
+        data = json.loads(p.read_bytes().decode("utf-8"))
     except OSError as exc:
         raise UserError(f"{p}: cannot read: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise UserError(f"{p}: not UTF-8 text (at byte {exc.start})") from None
     except json.JSONDecodeError as exc:
         raise UserError(f"{p}: not JSON: {exc.msg} at line {exc.lineno}") from None
+    except RecursionError:
+        raise UserError(f"{p}: not an mpades run summary (JSON nested too deeply)") from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise UserError(f"{p}: not JSON: {exc}") from None
     if isinstance(data, dict) and data.get("status") == "error" and "think" not in data:
-        raise RunFailed(f"FAILED run {data.get('error')}; {data.get('events', 0)} events to "
-                        f"t={data.get('sim_time', 0)}, no think-time profile ({p})")
-    if not isinstance(data, dict) or "think" not in data:
-        raise UserError(f"{p}: not an mpades run summary (no 'think' section)")
+        raise RunFailed(f"FAILED run {str(data.get('error'))[:300]}; {data.get('events', 0)} "
+                        f"events to t={data.get('sim_time', 0)}, no think-time profile ({p})")
+    problem = summary_problem(data)
+    if problem is not None:
+        raise UserError(f"{p}: {problem}")
     return data
 
 
@@ -218,7 +229,10 @@ def cmd_profile(args: argparse.Namespace) -> int:
         print(exc, file=sys.stderr)
         return 1
     if args.plot:
-        plot_histograms(summary, args.plot)
+        try:
+            plot_histograms(summary, args.plot)
+        except (OSError, ValueError) as exc:  # an unwritable path or an unknown extension
+            raise UserError(f"--plot {args.plot}: {exc}") from None
     if args.json:
         _print_json(profile_rows(summary))
     else:
@@ -241,11 +255,9 @@ def cmd_trace_verify(args: argparse.Namespace) -> int:
     if info.footer is None:
         print(f"INCOMPLETE {info.events} events, no footer (digest so far {info.digest})",
               file=sys.stderr)
-    elif info.footer.get("status") == "error":
+    elif info.footer.get("status") == "error" and info.sealed:
         print(f"FAILED run {info.footer.get('error')}; {info.events} events recorded "
               f"(digest so far {info.digest})", file=sys.stderr)
     else:
-        print(f"CORRUPT footer digest {info.footer.get('digest')} events "
-              f"{info.footer.get('events')}, found {info.digest} over {info.events} events",
-              file=sys.stderr)
+        print(f"CORRUPT {(info.problem() or '').removeprefix('corrupt: ')}", file=sys.stderr)
     return 1

@@ -24,6 +24,14 @@ Example::
 Every error is reported as one line naming the field, e.g.
 ``config error: run.toml: agents[0].think.mode: Input should be 'declared',
 'measured' or 'replay'``.
+
+A config is code: ``type = "package.module:Class"`` imports and runs that
+module, and ``command`` starts that program.  Run only configs you would run
+as a script.
+
+Sizes are bounded (see the ``le`` bounds below, listed in the README): a
+config that asks for 10**18 agents or ticks is refused with one line rather
+than running out of memory or time.
 """
 
 from __future__ import annotations
@@ -49,13 +57,70 @@ class ConfigError(ValueError):
         self.errors = errors or []
 
 
+#: Deepest nesting of tables and arrays accepted in a TOML file.
+MAX_TOML_DEPTH = 64
+#: Upper bounds on sizes (documented in the README's reliability section).
+MAX_TICKS = 10**12
+MAX_AGENTS = 100_000
+MAX_SECONDS = 7 * 24 * 3600.0
+
+
+class TomlError(ValueError):
+    """A TOML file that cannot be read; ``str()`` says why in one line (without the path)."""
+
+
+def nesting_depth(data: Any) -> int:
+    """How deeply dicts and lists nest in ``data`` (0 for a scalar); iterative, so any depth."""
+    deepest = 0
+    stack = [(data, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if isinstance(item, dict):
+            children = item.values()
+        elif isinstance(item, list | tuple):
+            children = item
+        else:
+            continue
+        deepest = max(deepest, depth)
+        stack.extend((c, depth + 1) for c in children)
+    return deepest
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a UTF-8 TOML file; raises :class:`TomlError` for anything unreadable.
+
+    The one TOML reader of run configs and study files: an unreadable file,
+    bytes that are not UTF-8, invalid TOML and nesting deeper than
+    :data:`MAX_TOML_DEPTH` are all one-line errors, never a traceback.
+    """
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        raise TomlError(f"cannot read: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise TomlError(f"not UTF-8 text: byte 0x{raw[exc.start]:02x} at offset {exc.start}"
+                        ) from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise TomlError(f"invalid TOML: {exc}") from None
+    except RecursionError:
+        raise TomlError(f"invalid TOML: nested deeper than {MAX_TOML_DEPTH} levels") from None
+    if nesting_depth(data) > MAX_TOML_DEPTH:
+        raise TomlError(f"invalid TOML: nested deeper than {MAX_TOML_DEPTH} levels")
+    return data
+
+
 class ThinkSpec(BaseModel):
     """How an agent's think ticks are counted."""
 
     model_config = ConfigDict(extra="forbid")
     mode: Literal["declared", "measured", "replay"] = "declared"
-    ticks: int = Field(0, ge=0, description="declared: fixed ticks per cycle")
-    cpu_scale: float = Field(1.0, gt=0, description="measured: simulated per CPU second")
+    ticks: int = Field(0, ge=0, le=MAX_TICKS, description="declared: fixed ticks per cycle")
+    cpu_scale: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False,
+                             description="measured: simulated per CPU second")
     trace: str | None = Field(None, description="replay: the earlier run's trace.jsonl or dir")
 
     @model_validator(mode="after")
@@ -73,10 +138,12 @@ class HostsSpec(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     kind: HostKind = "inprocess"
-    workers: int = Field(1, ge=1, description="processes (or Ray actors) agents are dealt to")
-    think_budget_s: float = Field(30.0, gt=0, description="wall-clock limit per think cycle")
-    max_message_bytes: int = Field(1 << 20, ge=64)
-    startup_timeout_s: float = Field(60.0, gt=0)
+    workers: int = Field(1, ge=1, le=4096,
+                         description="processes (or Ray actors) agents are dealt to")
+    think_budget_s: float = Field(30.0, gt=0, le=MAX_SECONDS, allow_inf_nan=False,
+                                  description="wall-clock limit per think cycle")
+    max_message_bytes: int = Field(1 << 20, ge=64, le=1 << 30)
+    startup_timeout_s: float = Field(60.0, gt=0, le=MAX_SECONDS, allow_inf_nan=False)
     ray_address: str | None = Field(None, description="an existing Ray cluster ('auto' or host:port)")
 
 
@@ -89,7 +156,7 @@ class AgentSpec(BaseModel):
     host: HostKind | None = Field(None, description="overrides [hosts] kind for this agent")
     group: str | None = Field(None, description="agents of one group share a process")
     command: list[str] | None = Field(None, description="a program speaking the protocol")
-    count: int = Field(1, ge=1)
+    count: int = Field(1, ge=1, le=MAX_AGENTS)
     role: str | None = None
     params: dict[str, Any] = Field(default_factory=dict)
     think: ThinkSpec | None = None
@@ -115,8 +182,8 @@ class RunConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     domain: str
-    end_time: int = Field(ge=0)
-    seed: int = Field(0, ge=0)
+    end_time: int = Field(ge=0, le=MAX_TICKS)
+    seed: int = Field(0, ge=0, lt=2**128)
     trace: bool = False
     world: dict[str, Any] = Field(default_factory=dict)
     think: ThinkSpec = Field(default_factory=ThinkSpec)
@@ -125,6 +192,9 @@ class RunConfig(BaseModel):
 
     @model_validator(mode="after")
     def _unique_names(self) -> RunConfig:
+        total = sum(spec.count for spec in self.agents)
+        if total > MAX_AGENTS:
+            raise ValueError(f"agents: {total} agents in all, more than the {MAX_AGENTS} allowed")
         seen: set[str] = set()
         for i, spec in enumerate(self.agents):
             for n in spec.names():
@@ -229,15 +299,10 @@ def parse_config(data: dict[str, Any], source: str = "<config>") -> RunConfig:
 
 def load_config(path: str | Path) -> RunConfig:
     """Read and validate a TOML run config."""
-    path = Path(path)
     try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ConfigError(f"config error: {path}: cannot read: {exc.strerror}") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"config error: {path}: invalid TOML: {exc}") from None
+        data = read_toml(path)
+    except TomlError as exc:
+        raise ConfigError(f"config error: {path}: {exc}") from None
     return parse_config(data, str(path))
 
 

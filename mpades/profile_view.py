@@ -2,10 +2,51 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
+
+_NUMBERS = ("mean_s", "p50_s", "p95_s", "max_s", "total_s", "cpu_s", "total_ticks", "share")
+
+
+def _number(value: Any) -> bool:
+    return (isinstance(value, int | float) and not isinstance(value, bool)
+            and math.isfinite(value))
+
+
+def summary_problem(summary: Any) -> str | None:
+    """Why ``summary`` cannot be shown as a think-time profile (``None`` if it can).
+
+    Checks every field the table, the JSON rows and the histogram read, so a
+    damaged ``summary.json`` is a one-line error, never a traceback.
+    """
+    if not isinstance(summary, dict) or not isinstance(summary.get("think"), dict):
+        return "not an mpades run summary (no 'think' section)"
+    for key in ("sim_time", "tick_seconds"):
+        if summary.get(key) is not None and not _number(summary[key]):
+            return f"{key} must be a number, not {summary[key]!r:.40}"
+    if summary.get("tick_seconds") is not None and summary["tick_seconds"] <= 0:
+        return "tick_seconds must be > 0"
+    for agent, st in summary["think"].items():
+        if not isinstance(st, dict):
+            return f"think.{agent}: not a table of statistics"
+        cycles = st.get("cycles", 0)
+        if isinstance(cycles, bool) or not isinstance(cycles, int) or cycles < 0:
+            return f"think.{agent}.cycles must be a whole number >= 0, not {cycles!r:.40}"
+        for key in _NUMBERS:
+            if st.get(key) is not None and not _number(st[key]):
+                return f"think.{agent}.{key} must be a number, not {st[key]!r:.40}"
+        hist = st.get("histogram")
+        if hist is not None:
+            if not isinstance(hist, dict):
+                return f"think.{agent}.histogram must map ticks to cycles"
+            for k, v in hist.items():
+                if not (str(k).lstrip("-").isdigit() and len(str(k)) < 20 and _number(v)):
+                    return f"think.{agent}.histogram: bad entry {k!r:.20}: {v!r:.20}"
+    return None
 
 
 def profile_rows(summary: dict[str, Any]) -> list[dict[str, Any]]:
@@ -41,7 +82,7 @@ def render_think_table(summary: dict[str, Any], console: Console | None = None) 
     for r in shown:
         name = r["agent"] + (" (lost)" if r["lost"] else "")
         table.add_row(
-            name, str(r["mode"]), str(r["cycles"]),
+            escape(name), escape(str(r["mode"])), str(r["cycles"]),
             *(f"{r[k] * 1000:.2f}" for k in ("mean_s", "p50_s", "p95_s", "max_s", "total_s")),
             f"{r['share'] * 100:.1f}%",
         )
@@ -66,7 +107,7 @@ def plot_histograms(summary: dict[str, Any], path: str) -> None:
             continue
         xs = sorted(hist)
         ax.bar([x * tick * 1000 for x in xs], [hist[x] for x in xs], width=tick * 1000 * 0.8,
-               alpha=0.5, label=agent)
+               alpha=0.5, label=str(agent))
     ax.set_xlabel("think time per cycle (ms simulated)")
     ax.set_ylabel("cycles")
     ax.set_title("think-time histogram")

@@ -4,13 +4,17 @@
 :class:`~mpades.engine.Engine`; :func:`run` runs it and returns the summary
 (the content of ``summary.json``); with an output directory it writes
 ``summary.json`` and, if the config asks for it, ``trace.jsonl``.  All
-validation happens before anything is written.
+validation happens before anything is written, and files are written into a
+private staging folder and moved into place (see :class:`_Staging`).
 """
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
+import signal
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,14 +25,7 @@ from mpades.config import ConfigError, RunConfig, ThinkSpec, resolve_agent_type,
 from mpades.engine import AgentEntry, Engine
 from mpades.hosts import HostOptions
 from mpades.think import DeclaredClock, MeasuredClock, ReplayClock, ThinkClock
-from mpades.trace import (
-    TRACE_FILE,
-    TraceError,
-    read_think_records,
-    resolve_trace_path,
-    write_footer,
-    write_header,
-)
+from mpades.trace import TRACE_FILE, TraceError, TraceWriter, read_think_records, resolve_trace_path
 from mpades.tracebacks import short_traceback, user_frame
 from mpades.world import WorldModel
 
@@ -105,10 +102,85 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
     return Prepared(config, world, entries)
 
 
-def _atomic_write_json(path: Path, data: Any) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2) + "\n")
-    os.replace(tmp, path)
+_INTERRUPTS = {signal.SIGINT, signal.SIGTERM}
+
+
+class _TraceRecorder(Recorder):
+    """A recorder whose flushes an interrupt cannot split.
+
+    Ctrl-C or SIGTERM raise in the main thread between any two bytecodes; one
+    arriving inside a flush would leave the digest, the trace file and the
+    buffer disagreeing.  Here the signals wait (blocked) until the flush is
+    done, and ``lines`` counts what was flushed, for the footer.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.lines = 0
+
+    def flush(self) -> None:
+        if not self.buffer:
+            return
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, _INTERRUPTS)
+        try:
+            self.lines += len(self.buffer)
+            super().flush()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+class _Staging:
+    """A private folder beside ``out`` that a run writes into; its files are moved
+    into ``out`` when the run ends, so a run stopped by a config error leaves the
+    previous run's files untouched, and no file is ever written through a
+    symlink planted in ``out``."""
+
+    def __init__(self, out: Path) -> None:
+        self.out = out
+        out.parent.mkdir(parents=True, exist_ok=True)
+        # mkdtemp makes a new folder only this user can enter: nothing in it can be
+        # a symlink someone else planted.
+        self.path = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".partial",
+                                          dir=out.parent))
+
+    def commit(self) -> None:
+        """Move every file written into place in ``out`` (replacing, never following,
+        what is there), then remove the staging folder."""
+        self.out.mkdir(parents=True, exist_ok=True)
+        for src in sorted(self.path.rglob("*")):
+            if src.is_dir():
+                continue
+            dest = self.out / src.relative_to(self.path)
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(src, dest)
+        self.discard()
+
+    def discard(self) -> None:
+        """Remove the staging folder and whatever is in it."""
+        shutil.rmtree(self.path, ignore_errors=True)
+
+
+def _write_json(path: Path, data: Any) -> None:
+    with path.open("x", encoding="utf-8") as f:  # a fresh name in the staging folder
+        f.write(json.dumps(data, indent=2) + "\n")
+
+
+def _replay_sources(config: RunConfig) -> list[tuple[str, Path]]:
+    specs = [("think", config.think)] + [(f"agents[{i}].think", a.think)
+                                          for i, a in enumerate(config.agents) if a.think]
+    return [(where, resolve_trace_path(spec.trace)) for where, spec in specs
+            if spec is not None and spec.mode == "replay" and spec.trace]
+
+
+def _refuse_replay_source(config: RunConfig, out: Path, source: str) -> None:
+    """A replay must not write into the folder of the trace it replays: the
+    measured think times in that trace cannot be measured again."""
+    target = out.resolve()
+    for where, trace in _replay_sources(config):
+        if trace.resolve().parent == target:
+            raise ConfigError(
+                f"config error: {source}: {where}.trace: the replayed trace {trace} is in the "
+                f"output folder {out}; write the replay elsewhere (--out)")
 
 
 #: A measured agent whose cycles mostly round to one tick gets a note in the summary.
@@ -158,12 +230,19 @@ def run(
 ) -> dict[str, Any]:
     """Run ``config``; return the summary and write it (and the trace) to ``out_dir``.
 
-    If the world or the engine raises mid-run, the trace so far and a summary
-    with ``status = "error"`` are still written, then the exception propagates.
+    Every check of the config -- including the world's own in ``setup`` --
+    happens before anything in ``out_dir`` is touched.  The run writes into a
+    private folder beside ``out_dir``; its files replace the old ones when it
+    ends.  If the world or the engine raises mid-run (or the run is
+    interrupted), the trace so far with its footer and a summary with
+    ``status = "error"`` are still written, then the exception propagates.
     """
+    out = Path(out_dir) if out_dir is not None else None
+    if out is not None:
+        _refuse_replay_source(config, out, source)
     prepared = build(config, source)
-    want_trace = config.trace and out_dir is not None
-    recorder = Recorder() if (digest or want_trace) else None
+    want_trace = config.trace and out is not None
+    recorder = _TraceRecorder() if (digest or want_trace) else None
     h = config.hosts
     options = HostOptions(think_budget_s=h.think_budget_s, max_message_bytes=h.max_message_bytes,
                           startup_timeout_s=h.startup_timeout_s, ray_address=h.ray_address)
@@ -172,22 +251,40 @@ def run(
                         seed=config.seed, recorder=recorder, host_options=options)
     except ValueError as exc:  # a world declaring impossible latencies
         raise ConfigError(f"config error: {source}: domain {config.domain!r}: {exc}") from None
-    # Everything is validated: only now is anything written.
-    out = Path(out_dir) if out_dir is not None else None
-    trace_file = None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+    stage = _Staging(out) if out is not None else None
+    try:
+        if stage is not None:
+            prepared.world.output_dir = stage.path
+        engine.setup()  # hosts, agents, then the world's own checks
+    except BaseException:
+        try:
+            engine.close()
+        finally:
+            if stage is not None:
+                stage.discard()
+        raise
+    try:
+        return _run_set_up(config, prepared, engine, recorder, stage, want_trace)
+    except BaseException:
+        if stage is not None:
+            stage.discard()
+        raise
+
+
+def _run_set_up(config: RunConfig, prepared: Prepared, engine: Engine,
+                recorder: _TraceRecorder | None, stage: _Staging | None,
+                want_trace: bool) -> dict[str, Any]:
+    writer = None
     if want_trace:
-        assert out is not None and recorder is not None
-        trace_file = (out / TRACE_FILE).open("w", encoding="utf-8")
-        write_header(trace_file, {
+        assert stage is not None and recorder is not None
+        writer = TraceWriter((stage.path / TRACE_FILE).open("x", encoding="utf-8"), {
             "mpades": mpades.__version__,
             "config": config.model_dump(mode="json"),
             "seed": config.seed,
             "tick_seconds": prepared.world.tick_seconds,
             "agents": [a.name for a in prepared.agents],
         })
-        recorder.attach(trace_file)
+        recorder.attach(writer.out)
     summary: dict[str, Any] = {"mpades": mpades.__version__, "domain": config.domain,
                                "seed": config.seed, "end_time": config.end_time}
     try:
@@ -198,17 +295,18 @@ def run(
         world_name = type(prepared.world).__name__
         metrics = to_json(prepared.world.metrics(), f"world {world_name}: metrics()")
     except BaseException as exc:
-        summary.update(status="error", error=f"{type(exc).__name__}: {exc}",
+        summary.update(status="error", error=f"{type(exc).__name__}: {exc}".splitlines()[0],
                        events=engine.events, sim_time=engine.now)
         if not isinstance(exc, (KeyboardInterrupt, SystemExit)):
             summary.update(error_at=user_frame(exc), traceback=short_traceback(exc))
-        if trace_file is not None:
+        if writer is not None:
             assert recorder is not None
-            recorder.flush()
-            write_footer(trace_file, {"status": "error", "error": summary["error"]})
-            trace_file.close()
-        if out is not None:
-            _atomic_write_json(out / SUMMARY_FILE, summary)
+            digest = recorder.hexdigest()
+            writer.footer({"status": "error", "error": summary["error"], "digest": digest,
+                           "events": recorder.lines, "sim_time": engine.now})
+        if stage is not None:
+            _write_json(stage.path / SUMMARY_FILE, summary)
+            stage.commit()
         raise
     think = engine.think_stats()
     for st in think.values():
@@ -227,11 +325,11 @@ def run(
     )
     scales = {a.name: a.clock.cpu_scale for a in prepared.agents if a.clock.mode == "measured"}
     summary["notes"] = run_notes(summary, scales)
-    if trace_file is not None:
-        write_footer(trace_file, {k: summary[k] for k in (
+    if writer is not None:
+        writer.footer({k: summary[k] for k in (
             "status", "digest", "events", "sim_time", "stopped_by", "metrics", "think", "lost",
             "notes")})
-        trace_file.close()
-    if out is not None:
-        _atomic_write_json(out / SUMMARY_FILE, summary)
+    if stage is not None:
+        _write_json(stage.path / SUMMARY_FILE, summary)
+        stage.commit()
     return summary

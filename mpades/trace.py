@@ -5,11 +5,13 @@ Layout of ``trace.jsonl``::
     {"mpades_trace": 1, ...header: versions, config, seed, agents...}
     [time, kind, agent, ...]          one line per event, canonical JSON
     ...
-    {"footer": true, "digest": "...", "events": N, ...metrics, think...}
+    {"footer": true, "digest": "...", "events": N, ...metrics, think..., "seal": "..."}
 
 The digest in the footer is the SHA-256 of the event lines (each with its
-newline), so :func:`verify_trace` can tell an intact trace from a corrupt
-one.  Traces are data: they are parsed as JSON and never executed.
+newline); the seal is a SHA-256 over the header line and the rest of the
+footer.  So :func:`verify_trace` tells an intact trace from one whose events,
+header (config, seeds, versions) or footer were changed.  Traces are data:
+they are parsed as JSON and never executed.
 
 Event kinds and their fields after ``[time, kind, agent``:
 
@@ -33,6 +35,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from mpades.canonical import encode
+from mpades.config import MAX_TICKS
 from mpades.think import CycleRecord
 
 TRACE_VERSION = 1
@@ -44,14 +47,35 @@ class TraceError(ValueError):
     """A trace that cannot be read; the message names the file and line."""
 
 
-def write_header(out: IO[str], header: dict[str, Any]) -> None:
-    """Write the header line (``mpades_trace`` version first)."""
-    out.write(encode({"mpades_trace": TRACE_VERSION, **header}) + "\n")
+def _sha256(text: str) -> str:
+    return hashlib.sha256(text.encode()).hexdigest()
 
 
-def write_footer(out: IO[str], footer: dict[str, Any]) -> None:
-    """Write the footer line."""
-    out.write(encode({"footer": True, **footer}) + "\n")
+def seal_of(header_line: str, footer: dict[str, Any]) -> str:
+    """The footer's ``seal``: SHA-256 over the header line and the rest of the footer.
+
+    The footer's ``digest`` covers the events and ``seal`` covers the footer
+    (including that digest) and the header, so no byte of a trace can change
+    unnoticed.
+    """
+    rest = {k: v for k, v in footer.items() if k != "seal"}
+    return _sha256(_sha256(header_line.rstrip("\n")) + encode(rest))
+
+
+class TraceWriter:
+    """Writes one trace: the header now, the events through a recorder, then the footer."""
+
+    def __init__(self, out: IO[str], header: dict[str, Any]) -> None:
+        self.out = out
+        self.header_line = encode({"mpades_trace": TRACE_VERSION, **header})
+        out.write(self.header_line + "\n")
+
+    def footer(self, footer: dict[str, Any]) -> None:
+        """Write the sealed footer line and close the file."""
+        record = {"footer": True, **footer}
+        record["seal"] = seal_of(self.header_line, record)
+        self.out.write(encode(record) + "\n")
+        self.out.close()
 
 
 @dataclass
@@ -62,15 +86,37 @@ class TraceInfo:
     footer: dict[str, Any] | None
     events: int
     digest: str
+    header_line: str = ""
+
+    @property
+    def sealed(self) -> bool:
+        """The footer's seal matches the header and the footer as found."""
+        return (self.footer is not None
+                and self.footer.get("seal") == seal_of(self.header_line, self.footer))
 
     @property
     def intact(self) -> bool:
-        """The footer exists and its digest and event count match the events."""
+        """The footer exists, its digest and event count match the events, and the
+        seal over header and footer matches."""
         return (
             self.footer is not None
             and self.footer.get("digest") == self.digest
             and self.footer.get("events") == self.events
+            and self.sealed
         )
+
+    def problem(self) -> str | None:
+        """Why the trace is not intact, in a few words (``None`` if it is)."""
+        if self.footer is None:
+            return f"incomplete: {self.events} events and no footer"
+        if self.footer.get("status") == "error":
+            return f"the run it records failed ({self.footer.get('error')})"
+        if self.footer.get("digest") != self.digest or self.footer.get("events") != self.events:
+            return (f"corrupt: the footer says {self.footer.get('events')!r} events with digest "
+                    f"{self.footer.get('digest')!r}, found {self.events} with {self.digest}")
+        if not self.sealed:
+            return "corrupt: the header or footer was changed after the run (seal mismatch)"
+        return None
 
 
 def resolve_trace_path(path: str | Path) -> Path:
@@ -79,11 +125,20 @@ def resolve_trace_path(path: str | Path) -> Path:
     return p / TRACE_FILE if p.is_dir() else p
 
 
-def _parse(path: Path, lineno: int, line: str) -> Any:
+def _parse(path: Path, lineno: int, raw: bytes) -> tuple[str, Any]:
     try:
-        return json.loads(line)
+        line = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise TraceError(f"trace {path} line {lineno}: not UTF-8 text "
+                         f"(byte 0x{raw[exc.start]:02x} at column {exc.start + 1})") from None
+    try:
+        return line, json.loads(line)
     except json.JSONDecodeError as exc:
         raise TraceError(f"trace {path} line {lineno}: not JSON: {exc.msg}") from None
+    except RecursionError:
+        raise TraceError(f"trace {path} line {lineno}: JSON nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise TraceError(f"trace {path} line {lineno}: not JSON: {exc}") from None
 
 
 def iter_trace(path: str | Path) -> Iterator[tuple[int, str, Any]]:
@@ -93,14 +148,17 @@ def iter_trace(path: str | Path) -> Iterator[tuple[int, str, Any]]:
     """
     p = resolve_trace_path(path)
     try:
-        f = p.open(encoding="utf-8")
+        f = p.open("rb")
     except OSError as exc:
         raise TraceError(f"trace {p}: cannot read: {exc.strerror}") from None
     with f:
-        first = f.readline()
-        if not first:
+        try:
+            first_raw = f.readline()
+        except OSError as exc:
+            raise TraceError(f"trace {p}: cannot read: {exc.strerror}") from None
+        if not first_raw:
             raise TraceError(f"trace {p} line 1: empty file, no header")
-        header = _parse(p, 1, first)
+        first, header = _parse(p, 1, first_raw)
         if not isinstance(header, dict) or "mpades_trace" not in header:
             raise TraceError(f"trace {p} line 1: not an mpades trace header")
         if header["mpades_trace"] != TRACE_VERSION:
@@ -110,16 +168,16 @@ def iter_trace(path: str | Path) -> Iterator[tuple[int, str, Any]]:
             )
         yield 1, first, header
         footer_seen = False
-        for lineno, line in enumerate(f, start=2):
+        for lineno, raw in enumerate(f, start=2):
             if footer_seen:
                 raise TraceError(f"trace {p} line {lineno}: data after the footer")
-            rec = _parse(p, lineno, line)
+            line, rec = _parse(p, lineno, raw)
             if isinstance(rec, dict) and rec.get("footer") is True:
                 footer_seen = True
             elif not (
                 isinstance(rec, list)
                 and len(rec) >= 4
-                and isinstance(rec[0], int)
+                and type(rec[0]) is int
                 and rec[1] in EVENT_KINDS
             ):
                 raise TraceError(f"trace {p} line {lineno}: not an event record")
@@ -127,32 +185,58 @@ def iter_trace(path: str | Path) -> Iterator[tuple[int, str, Any]]:
 
 
 def verify_trace(path: str | Path) -> TraceInfo:
-    """Rehash a trace's events and compare with its footer."""
+    """Rehash a trace's events, header and footer and compare with the footer."""
     h = hashlib.sha256()
     header: dict[str, Any] = {}
+    header_line = ""
     footer = None
     n = 0
     for lineno, line, rec in iter_trace(path):
         if lineno == 1:
-            header = rec
+            header, header_line = rec, line
         elif isinstance(rec, dict):
             footer = rec
         else:
             n += 1
             h.update(line.encode() if line.endswith("\n") else (line + "\n").encode())
-    return TraceInfo(header, footer, n, h.hexdigest())
+    return TraceInfo(header, footer, n, h.hexdigest(), header_line)
+
+
+def _cycle_record(rec: list[Any]) -> tuple[str, CycleRecord] | None:
+    """A ``think`` event's agent and cycle, or ``None`` if its values are impossible."""
+    if len(rec) != 6:
+        return None
+    t, _, agent, total, offsets, wakes = rec
+    if not (isinstance(agent, str) and type(total) is int and isinstance(offsets, list)
+            and isinstance(wakes, list) and t >= 0 and 0 <= total <= MAX_TICKS):
+        return None
+    last = 0
+    for o in offsets:
+        if type(o) is not int or not last <= o <= total:
+            return None  # offsets run forward within the cycle
+        last = o
+    if not all(type(w) is int and w >= t for w in wakes):
+        return None
+    return agent, CycleRecord(total, tuple(offsets))
 
 
 def read_think_records(path: str | Path) -> dict[str, list[CycleRecord]]:
-    """Each agent's recorded think cycles, in order: what ``replay`` mode plays back."""
-    out: dict[str, list[CycleRecord]] = {}
+    """Each agent's recorded think cycles, in order: what ``replay`` mode plays back.
+
+    The trace must verify first (events, header and footer, see
+    :func:`verify_trace`), and every think record must hold possible values
+    (ticks >= 0, offsets in order within the cycle); else :class:`TraceError`.
+    """
     p = resolve_trace_path(path)
+    info = verify_trace(p)
+    problem = info.problem()
+    if problem is not None:
+        raise TraceError(f"trace {p}: {problem}; replay needs a verified trace")
+    out: dict[str, list[CycleRecord]] = {}
     for lineno, _, rec in iter_trace(p):
         if isinstance(rec, list) and rec[1] == "think":
-            try:
-                _, _, agent, total, offsets, _wakes = rec
-                record = CycleRecord(int(total), tuple(int(o) for o in offsets))
-            except (TypeError, ValueError):
-                raise TraceError(f"trace {p} line {lineno}: malformed think record") from None
-            out.setdefault(agent, []).append(record)
+            found = _cycle_record(rec)
+            if found is None:
+                raise TraceError(f"trace {p} line {lineno}: impossible think record {rec!r:.80}")
+            out.setdefault(found[0], []).append(found[1])
     return out

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
@@ -106,9 +107,15 @@ class WorldModel:
     configs are then validated against it before anything runs, and the
     world is built as ``World(**params)``.  ``agent_types`` maps short names
     that configs may use (``type = "random"``) to agent classes.
+
+    ``output_dir`` is the folder a world may write its own files into (set
+    by the runner before ``setup``; ``None`` when the run writes nothing).
+    It is a private staging folder whose files are moved into the run's
+    ``--out`` when the run ends, so relative file names belong under it.
     """
 
     tick_seconds: ClassVar[float] = 0.01
+    output_dir: Path | None = None
     sense_latency: SimTime = 1
     act_latency: SimTime = 1
     min_sense_latency: SimTime = 0

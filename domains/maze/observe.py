@@ -65,7 +65,7 @@ def observe_config(config: RunConfig, out: str | Path, *, source: str = "<config
                    roles: Sequence[str] | None = None) -> dict[str, Any]:
     """Run ``config`` with its observation log written to ``out``; returns the summary."""
     data = config.model_dump(exclude_unset=True)
-    world = {**data.get("world", {}), "observation_log": str(out)}
+    world = {**data.get("world", {}), "observation_log": str(Path(out).absolute())}
     if roles is not None:
         world["observe_roles"] = list(roles)
     data["world"] = world

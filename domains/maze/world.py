@@ -28,6 +28,7 @@ reports them in ``metrics()["reports"]``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
@@ -38,6 +39,7 @@ from domains.maze.agents import RandomWalkAgent, StaleGreedyAgent, WallFollowerA
 from domains.maze.layout import MOVES, Cell, Layout, generate_layout, load_layout, parse_layout
 from domains.maze.obslog import ObservationLog, ObservationRecorder, make_header
 from mpades.canonical import encode
+from mpades.config import ConfigError
 from mpades.world import ActionError, NotSetUpError, SimTime, WorldContext, WorldModel
 
 MOVE_NAMES = tuple(MOVES)
@@ -62,14 +64,16 @@ class MazeParams(BaseModel):
     slip: float = Field(0.1, ge=0, lt=1, description="probability a move goes another way")
     step_ticks: int = Field(5, ge=2, description="ticks per step")
     max_steps: int = Field(1000, ge=1, description="an episode ends unreached after this")
-    episodes: int = Field(10, ge=1, description="episodes per navigator")
+    episodes: int = Field(10, ge=1, le=10**6, description="episodes per navigator")
     start: Literal["layout", "random"] = Field(
         "layout", description="start on a layout start cell, or on a random open cell")
     sense_radius: int = Field(1, ge=0, le=5, description="walls sensed up to this many cells")
     plan_error: float = Field(0.05, ge=0, le=1,
                               description="share of cells the posted floor plan has wrong")
     coach_roles: list[str] = Field(default_factory=lambda: ["coach"])
-    observation_log: str | None = Field(None, description="write the observation log here")
+    observation_log: str | None = Field(
+        None, description="write the observation log here: a relative path is under the "
+        "run's output folder, an absolute one is used as given")
     observe_roles: list[str] | None = Field(None, description="log only these roles")
     keep_observations: bool = Field(False, description="keep the observation log in memory")
     max_message_bytes: int = Field(65536, ge=64, description="largest action a coach may send")
@@ -185,10 +189,27 @@ class MazeWorld(WorldModel):
             header = make_header(layout.to_text(), logged, **self._rules(),
                                  width=layout.width, height=layout.height,
                                  goal=list(layout.goal), n_phases=layout.n_phases)
-            self.recorder = ObservationRecorder(header, p.observation_log,
+            self.recorder = ObservationRecorder(header, self._log_path(),
                                                 keep=p.keep_observations)
         ctx.schedule(0, "step")
         ctx.sense_every([a.name for a in ctx.agents], p.step_ticks, first=0)
+
+    def _log_path(self) -> Path | None:
+        """Where the observation log goes: a relative name under the run's own folder
+        (so two runs of a sweep never share a file), an absolute path as given."""
+        name = self.params.observation_log
+        if name is None:
+            return None
+        path = Path(name)
+        if path.is_absolute():
+            return path
+        if ".." in path.parts:
+            raise ConfigError(f"config error: world.observation_log: {name!r} leaves the run's "
+                              "folder; give a name inside it, or an absolute path")
+        if self.output_dir is None:
+            raise ConfigError(f"config error: world.observation_log: {name!r} is relative, but "
+                              "this run has no output folder; give an absolute path")
+        return self.output_dir / path
 
     def _posted_plan(self, rng: np.random.Generator) -> list[str]:
         """The floor plan navigators are given: phase-0 walls, a share ``plan_error`` of

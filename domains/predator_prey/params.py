@@ -29,7 +29,8 @@ class PredatorPreyParams(BaseModel):
     blocked: list[str | int] = Field(
         default_factory=list, description="actions the predator cannot execute (names or numbers)")
     episode_limit: int = Field(200, ge=1, description="steps before an episode is cut off")
-    episodes: int | None = Field(None, ge=1, description="stop the run after this many episodes")
+    episodes: int | None = Field(None, ge=1, le=10**7,
+                                 description="stop the run after this many episodes")
     step_period: int = Field(20, ge=3, description="ticks between grid steps (1 tick = 1 ms)")
     advice_bandwidth: int | None = Field(
         1, ge=0, description="B: pieces of advice accepted per window (None: unlimited)")

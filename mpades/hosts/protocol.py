@@ -37,12 +37,38 @@ def encode_message(msg: dict[str, Any]) -> bytes:
     return HEADER.pack(len(body)) + body
 
 
+#: Bounds on what an agent may send: nesting of JSON data, and the int fields.
+MAX_DEPTH = 64
+MAX_CPU_NS = 10**15       # about 11.6 days of CPU in one think cycle
+MAX_TICK_FIELD = 10**12   # ticks (spent, wakes) and cycle numbers
+
+
+def _depth_ok(data: Any, limit: int = MAX_DEPTH) -> bool:
+    stack = [(data, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if isinstance(item, dict):
+            children: Any = item.values()
+        elif isinstance(item, list):
+            children = item
+        else:
+            continue
+        if depth > limit:
+            return False
+        stack.extend((c, depth + 1) for c in children)
+    return True
+
+
 def decode_body(body: bytes) -> dict[str, Any]:
     """Parse and validate a message body; raises :class:`ProtocolError`."""
     try:
         msg = json.loads(body)
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ProtocolError(f"message is not JSON: {exc}") from None
+    except RecursionError:
+        raise ProtocolError(f"message nests deeper than {MAX_DEPTH} levels") from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise ProtocolError(f"message is not JSON data: {exc}") from None
     if not isinstance(msg, dict):
         raise ProtocolError(f"message is not a JSON object: {type(msg).__name__}")
     kind = msg.get("type")
@@ -79,6 +105,34 @@ class FrameReader:
         return out
 
 
+def _bounded_int(value: Any, high: int) -> bool:
+    return type(value) is int and 0 <= value <= high
+
+
+def validate_reply(msg: dict[str, Any]) -> None:
+    """Check the field types of a message from an agent (``ready``, ``done``, ``error``).
+
+    ``decode_body`` has checked the type and that the fields are present; this
+    checks what they hold, so nothing an agent sends can break the engine.
+    Raises :class:`ProtocolError`.
+    """
+    kind = msg["type"]
+    if not _depth_ok(msg):
+        raise ProtocolError(f"{kind} message nests deeper than {MAX_DEPTH} levels")
+    if kind == "ready":
+        if not isinstance(msg["agents"], list):
+            raise ProtocolError("ready.agents must be a list of agent names")
+        return
+    if kind not in ("done", "error"):
+        return
+    if not isinstance(msg["agent"], str):
+        raise ProtocolError(f"{kind}.agent must be an agent name (a string)")
+    if not _bounded_int(msg["cycle"], MAX_TICK_FIELD):
+        raise ProtocolError(f"{kind}.cycle must be an int cycle number")
+    if kind == "error" and not isinstance(msg["message"], str):
+        raise ProtocolError("error.message must be a string")
+
+
 def validate_done(msg: dict[str, Any]) -> list[tuple[int, int, Any]]:
     """The actions of a ``done`` message as ``(cpu_ns, spent, raw)``; raises on bad shapes."""
     acts = msg["actions"]
@@ -86,14 +140,14 @@ def validate_done(msg: dict[str, Any]) -> list[tuple[int, int, Any]]:
         raise ProtocolError("done.actions must be a list")
     out = []
     for a in acts:
-        if not (isinstance(a, list) and len(a) == 3 and isinstance(a[0], int)
-                and isinstance(a[1], int) and a[0] >= 0 and a[1] >= 0):
+        if not (isinstance(a, list) and len(a) == 3 and _bounded_int(a[0], MAX_CPU_NS)
+                and _bounded_int(a[1], MAX_TICK_FIELD)):
             raise ProtocolError(f"done.actions entries must be [cpu_ns, spent, action], got {a!r}")
         out.append((a[0], a[1], a[2]))
     wakes = msg["wakes"]
-    if not (isinstance(wakes, list) and all(isinstance(w, int) for w in wakes)):
+    if not (isinstance(wakes, list) and all(_bounded_int(w, MAX_TICK_FIELD) for w in wakes)):
         raise ProtocolError("done.wakes must be a list of int ticks")
-    if not (isinstance(msg["cpu_ns"], int) and isinstance(msg["spent"], int)
-            and msg["cpu_ns"] >= 0 and msg["spent"] >= 0):
-        raise ProtocolError("done.cpu_ns and done.spent must be non-negative ints")
+    if not (_bounded_int(msg["cpu_ns"], MAX_CPU_NS) and _bounded_int(msg["spent"], MAX_TICK_FIELD)):
+        raise ProtocolError(f"done.cpu_ns (<= {MAX_CPU_NS}) and done.spent (<= {MAX_TICK_FIELD}) "
+                            "must be non-negative ints")
     return out

@@ -6,6 +6,10 @@ counted in ticks by the engine exactly as for the other hosts.  With no
 ``ray_address`` a local Ray instance is started and shut down with the run;
 with one (``"auto"`` or ``"host:port"``) the run joins that cluster and
 leaves it running.
+
+A local instance listens on 127.0.0.1 only and never joins a cluster named
+by ``RAY_ADDRESS`` (see :func:`init_ray`); which cluster a run uses is said
+on standard error.
 """
 
 from __future__ import annotations
@@ -20,6 +24,39 @@ from mpades.hosts.protocol import PROTOCOL_VERSION, ProtocolError, validate_done
 
 if TYPE_CHECKING:
     from mpades.agent_state import AgentState
+
+
+def init_ray(address: str | None = None, **kwargs: Any) -> str:
+    """Start a local Ray instance bound to 127.0.0.1 (``address`` None) or join the
+    cluster at ``address``; returns a one-line description of what it did.
+
+    Ray's defaults would bind a local instance to the machine's network address
+    and, with ``RAY_ADDRESS`` set, join that cluster instead: neither is what a
+    run that asked for nothing wants.
+    """
+    import ray
+    from ray._private import ray_constants
+
+    if address:
+        ray.init(address=address, **kwargs)
+        return f"ray: joined the cluster at {ray.get_runtime_context().gcs_address}"
+    # Ray takes 127.0.0.1 as its node address only with "clusters" switched off
+    # (its setting for laptops); the variable reaches the processes Ray starts.
+    name = ray_constants.ENABLE_RAY_CLUSTERS_ENV_VAR
+    saved_env, saved_flag = os.environ.get(name), ray_constants.ENABLE_RAY_CLUSTER
+    os.environ[name] = "0"
+    ray_constants.ENABLE_RAY_CLUSTER = False
+    try:
+        ray.init(address="local", **kwargs)
+    finally:
+        ray_constants.ENABLE_RAY_CLUSTER = saved_flag
+        if saved_env is None:
+            os.environ.pop(name, None)
+        else:
+            os.environ[name] = saved_env
+    ignored = " (RAY_ADDRESS ignored: give the address to join a cluster)" if os.environ.get(
+        "RAY_ADDRESS") else ""
+    return f"ray: started a local instance at {ray.get_runtime_context().gcs_address}{ignored}"
 
 
 class AgentGroupActor:
@@ -65,13 +102,11 @@ class RayHost:
             paths = [p or os.getcwd() for p in sys.path if p == "" or os.path.isdir(p)]
             kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": True,
                                       "configure_logging": False}
-            if self.options.ray_address:
-                kwargs["address"] = self.options.ray_address
-            else:
+            if not self.options.ray_address:
                 # A local instance sees what this process sees.
                 kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(paths)}}
             try:
-                ray.init(**kwargs)
+                print(f"mpades: {init_ray(self.options.ray_address, **kwargs)}", file=sys.stderr)
             except ConnectionError as exc:
                 raise HostError(f"cannot reach the Ray cluster: {exc}") from None
             self._started_ray = True

@@ -5,12 +5,17 @@ Python agents, or any program given as the agent's ``command``.  A process
 that crashes, is killed, answers garbage or an oversized message, or stays
 silent past the wall-clock think budget is killed; every agent in it is
 lost with the reason, and the run goes on.
+
+Each process starts in a session (and process group) of its own, and the
+whole group is killed when the host closes: processes an agent forked do
+not outlive the run.
 """
 
 from __future__ import annotations
 
 import os
 import selectors
+import signal
 import subprocess
 import sys
 import time
@@ -24,6 +29,7 @@ from mpades.hosts.protocol import (
     decode_body,
     encode_message,
     validate_done,
+    validate_reply,
 )
 
 if TYPE_CHECKING:
@@ -40,8 +46,11 @@ class _Group:
                  max_message: int) -> None:
         self.key = key
         self.agents = {rt.name: rt for rt in agents}
+        # A session of its own: Ctrl-C on the terminal goes to the engine only, and
+        # killpg reaches everything the agent forked.
         self.proc = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     bufsize=0, close_fds=True, env=env)
+                                     bufsize=0, close_fds=True, env=env,
+                                     start_new_session=True)
         assert self.proc.stdin is not None and self.proc.stdout is not None
         self.wfd = self.proc.stdin.fileno()
         self.rfd = self.proc.stdout.fileno()
@@ -54,6 +63,13 @@ class _Group:
 
     def describe(self) -> str:
         return f"agent process {self.key} (pid {self.proc.pid})"
+
+    def kill_group(self) -> None:
+        """Kill the process and everything it started (its process group)."""
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass  # the group is empty already
 
 
 class SubprocessHost:
@@ -69,7 +85,8 @@ class SubprocessHost:
 
     def _env(self) -> dict[str, str]:
         env = dict(os.environ)
-        # Whatever the engine can import (tests, examples, the working dir), so can a worker.
+        # Whatever the engine can import (tests, examples, the working dir), so can a
+        # worker, in the engine's order (the working dir, if at all, last).
         paths = [p or os.getcwd() for p in sys.path if p == "" or os.path.isdir(p)]
         env["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(paths))
         env.update(self.options.env)
@@ -83,7 +100,8 @@ class SubprocessHost:
         env = self._env()
         python = self.options.python or sys.executable
         for key, rts in by_group.items():
-            command = rts[0].command or [python, "-m", "mpades.hosts.worker"]
+            # -P: `python -m` would otherwise put the working dir first on sys.path.
+            command = rts[0].command or [python, "-P", "-m", "mpades.hosts.worker"]
             try:
                 g = _Group(key, list(command), rts, env, self.options.max_message_bytes)
             except OSError as exc:
@@ -119,6 +137,7 @@ class SubprocessHost:
             except subprocess.TimeoutExpired:
                 g.proc.kill()
                 g.proc.wait()
+            g.kill_group()  # whatever the agent forked goes with it
             for f in (g.proc.stdin, g.proc.stdout):
                 if f is not None:
                     f.close()
@@ -203,10 +222,11 @@ class SubprocessHost:
             for body in g.reader.feed(data):
                 self._accept(g, decode_body(body))
         except ProtocolError as exc:
-            self._kill(g, f"protocol error: {exc}")
+            self._kill(g, f"protocol error: {str(exc)[:300]}")
 
     def _accept(self, g: _Group, msg: dict[str, Any]) -> None:
         kind = msg["type"]
+        validate_reply(msg)
         if kind == "ready":
             if msg["protocol"] != PROTOCOL_VERSION:
                 raise ProtocolError(f"agent speaks protocol {msg['protocol']!r}, "
@@ -241,3 +261,4 @@ class SubprocessHost:
         if g.proc.poll() is None:
             g.proc.kill()
         g.proc.wait()
+        g.kill_group()

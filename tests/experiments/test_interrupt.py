@@ -120,3 +120,57 @@ def test_an_interrupted_sweep_resumes_without_loss_or_duplicates(tmp_path: Path,
     else:
         assert proc.returncode == -signal.SIGKILL
     _resume_and_check(study, db, before)
+
+
+def test_sigterm_to_the_sweep_stops_it_like_ctrl_c(tmp_path: Path) -> None:
+    study = write_study(tmp_path, SLOW)
+    db = tmp_path / "r.sqlite"
+    proc = _start(study, db)
+    try:
+        _wait_for_rows(proc, db, 3)
+        proc.send_signal(signal.SIGTERM)  # the parent alone, as `timeout` does
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    assert err.strip().splitlines()[-1] == "mpades: terminated"
+    assert "Traceback" not in err
+    assert _group_gone(proc.pid), "worker processes outlived the sweep"
+    _resume_and_check(study, db, _rows(db))
+
+
+def test_workers_of_a_killed_sweep_leave_quietly(tmp_path: Path) -> None:
+    study = write_study(tmp_path, SLOW)
+    db = tmp_path / "r.sqlite"
+    proc = _start(study, db)
+    try:
+        _wait_for_rows(proc, db, 2)
+        os.kill(proc.pid, signal.SIGKILL)  # the parent only: its workers lose their pipe
+        _, err = proc.communicate(timeout=60)  # read until every worker has closed stderr
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert _group_gone(proc.pid, wait_s=30), "worker processes outlived the sweep"
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err
+
+
+def test_a_second_sweep_on_the_same_database_is_refused(tmp_path: Path) -> None:
+    study = write_study(tmp_path, SLOW)
+    db = tmp_path / "r.sqlite"
+    first = _start(study, db)
+    try:
+        _wait_for_rows(first, db, 1)
+        second = mpades("experiment", "run", str(study), "--db", str(db), "--no-progress")
+        assert second.returncode == 2
+        assert second.stderr.count("\n") == 1, second.stderr
+        assert f"another sweep is running on this database (pid {first.pid})" in second.stderr
+        first.communicate(timeout=300)
+    finally:
+        if first.poll() is None:
+            os.killpg(first.pid, signal.SIGKILL)
+            first.wait()
+    assert first.returncode == 0
+    assert len(_rows(db)) == RUNS

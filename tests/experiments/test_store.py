@@ -70,3 +70,54 @@ def test_unusable_files_are_one_line_errors(tmp_path: Path) -> None:
     conn.close()
     with pytest.raises(StoreError, match="schema version 99"):
         ResultStore(other)
+
+
+def _filled(tmp_path: Path, n: int = 200) -> Path:
+    db = tmp_path / "r.sqlite"
+    with ResultStore(db) as store:
+        for i in range(n):
+            store.record("s", "c", i, {"x": "y" * 200}, _done(f"k{i}"))
+    conn = sqlite3.connect(db)
+    conn.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+    conn.close()
+    return db
+
+
+def test_a_garbage_page_is_a_one_line_error_in_run_and_report(tmp_path: Path) -> None:
+    from .helpers import mpades
+
+    db = _filled(tmp_path)
+    data = bytearray(db.read_bytes())
+    page = 4096
+    assert len(data) > 4 * page
+    data[2 * page:3 * page] = bytes(range(256)) * (page // 256)
+    db.write_bytes(bytes(data))
+    with pytest.raises(StoreError, match="not a usable results database"):
+        ResultStore(db)
+    for action in ("run", "report"):
+        proc = mpades("experiment", action, "bench_example", "--quick", "--db", str(db),
+                      "--no-progress" if action == "run" else "--json")
+        assert proc.returncode == 2, proc.stderr
+        assert proc.stderr.count("\n") == 1 and "not a usable results database" in proc.stderr
+
+
+@pytest.mark.parametrize("column, value", [("metrics", "{not json"), ("summary", "[" * 5000),
+                                           ("config", "1" * 5000)])
+def test_a_column_that_is_not_json_is_a_one_line_error(tmp_path: Path, column, value) -> None:
+    db = _filled(tmp_path, 3)
+    conn = sqlite3.connect(db)
+    with conn:
+        conn.execute(f"UPDATE runs SET {column} = ? WHERE run_key = 'k1'", (value,))
+    conn.close()
+    with ResultStore(db) as store, pytest.raises(StoreError, match=f"run 'k1': column '{column}'"):
+        store.rows()
+
+
+def test_an_emptied_database_is_refused_not_silently_restarted(tmp_path: Path) -> None:
+    db = _filled(tmp_path, 3)
+    db.write_bytes(b"")
+    for suffix in ("-wal", "-shm"):
+        Path(f"{db}{suffix}").unlink(missing_ok=True)
+    with pytest.raises(StoreError, match=r"empty \(0 bytes\)"):
+        ResultStore(db)
+    assert db.stat().st_size == 0  # left as found

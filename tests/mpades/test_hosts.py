@@ -208,3 +208,51 @@ def test_trace_of_a_run_with_a_lost_agent_verifies(tmp_path):
     assert info.intact and info.events == summary["events"]
     lines = (tmp_path / "o" / "trace.jsonl").read_text().splitlines()
     assert sum(1 for line in lines if line.startswith("[") and ',"lost",' in line) == 1
+
+
+# ---- issue 18: framed but malformed messages, forked children ------------------------
+
+HOSTILE = [sys.executable, str(ROOT / "tests" / "mpades" / "hostile_agent.py")]
+
+
+@pytest.mark.parametrize("mode, reason", [
+    ("deep", "protocol error: message nests deeper than 64 levels"),
+    ("bigint", "protocol error: message is not JSON data: Exceeds the limit"),
+    ("agentlist", "protocol error: done.agent must be an agent name"),
+    ("cpu_huge", "protocol error: done.cpu_ns (<= 1000000000000000)"),
+])
+def test_a_framed_but_malformed_message_loses_only_that_agent(tmp_path, mode, reason):
+    agents = [{"name": "bad", "host": "subprocess", "command": [*HOSTILE, mode]},
+              {"name": "good", "type": "echo", "count": 2}]
+    cfg = config(agents).model_dump()
+    cfg["trace"] = True
+    summary = run(parse_config(cfg), tmp_path / "out")
+    assert summary["status"] == "ok"
+    assert list(summary["lost"]) == ["bad"]
+    assert summary["lost"]["bad"].startswith(reason), summary["lost"]["bad"]
+    assert len(summary["lost"]["bad"]) < 400
+    assert summary["think"]["good-0"]["cycles"] == 59
+    from mpades.trace import verify_trace
+
+    assert verify_trace(tmp_path / "out").intact
+
+
+def _gone(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return True
+    return state in ("Z", "X")
+
+
+@pytest.mark.parametrize("mode", ["fork-sleep", "fork-daemon", "fork-popen"])
+def test_processes_an_agent_forked_do_not_outlive_the_run(tmp_path, mode):
+    pid_file = tmp_path / "grandchild.pid"
+    agents = [{"name": "parent", "host": "subprocess",
+               "command": [*HOSTILE, mode, str(pid_file)]}]
+    run(config(agents, end_time=100))
+    pid = int(pid_file.read_text())
+    deadline = time.monotonic() + 5
+    while not _gone(pid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert _gone(pid), f"grandchild {pid} ({mode}) is still running"

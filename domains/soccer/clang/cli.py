@@ -4,6 +4,8 @@
   writes one line per message: ``OK <canonical CLang>`` or
   ``ERR <line>:<column> <reason>``, where ``<line>`` is the input line.
   Blank lines are skipped.  Exit code 0 if every message is CLang, 1 if not.
+  Input is read as bytes: a line that is not UTF-8 is an ``ERR`` like any
+  other, and the output is plain ASCII whatever the terminal's encoding.
 * ``mpades clang eval CONDITION --state SNAPSHOT.json`` evaluates a condition
   against a game snapshot (see :class:`~domains.soccer.clang.state.Snapshot`)
   and prints ``true`` followed by each satisfying binding of its variables,
@@ -20,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -57,13 +60,29 @@ def register(subparsers: Any) -> None:
     ev.set_defaults(func=_eval)
 
 
-def check_lines(lines: TextIO, out: TextIO) -> int:
-    """The body of ``mpades clang check``: returns the exit code."""
+def _ascii(text: str) -> str:
+    return text.encode("ascii", "backslashreplace").decode("ascii")
+
+
+def check_lines(lines: Iterable[str | bytes], out: TextIO) -> int:
+    """The body of ``mpades clang check``: returns the exit code.
+
+    ``lines`` may be text or bytes (standard input is read as bytes, so no
+    input can stop the command).
+    """
     from domains.soccer.clang.parser import ClangSyntaxError, parse
     from domains.soccer.clang.printer import to_clang
 
     status = 0
     for number, raw in enumerate(lines, start=1):
+        if isinstance(raw, bytes):
+            try:
+                raw = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                out.write(f"ERR {number}:{exc.start + 1} not UTF-8 text "
+                          f"(byte 0x{raw[exc.start]:02x})\n")
+                status = 1
+                continue
         line = raw.rstrip("\n")
         if line.endswith("\r"):
             line = line[:-1]
@@ -72,22 +91,31 @@ def check_lines(lines: TextIO, out: TextIO) -> int:
         try:
             out.write(f"OK {to_clang(parse(line))}\n")
         except ClangSyntaxError as exc:
-            out.write(f"ERR {number}:{exc.column} {exc.reason}\n")
+            out.write(f"ERR {number}:{exc.column} {_ascii(exc.reason)}\n")
             status = 1
     return status
 
 
 def _check(args: argparse.Namespace) -> int:
-    return check_lines(sys.stdin, sys.stdout)
+    return check_lines(getattr(sys.stdin, "buffer", sys.stdin), sys.stdout)
 
 
 def _read(path: str) -> str:
-    if path == "-":
-        return sys.stdin.read()
+    name = "standard input" if path == "-" else path
     try:
-        return Path(path).read_text(encoding="utf-8")
+        if path == "-":
+            data = getattr(sys.stdin, "buffer", sys.stdin).read()
+        else:
+            data = Path(path).read_bytes()
     except OSError as exc:
-        raise UserError(f"cannot read {path}: {exc.strerror}") from None
+        raise UserError(f"cannot read {name}: {exc.strerror}") from None
+    if isinstance(data, str):
+        return data
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise UserError(f"{name}: not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
+                        f"{exc.start})") from None
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -120,10 +148,14 @@ def _eval(args: argparse.Namespace) -> int:
         state = Snapshot.model_validate(json.loads(_read(args.state)))
     except json.JSONDecodeError as exc:
         raise UserError(f"snapshot is not JSON: {exc}") from None
+    except RecursionError:
+        raise UserError("snapshot is not a game snapshot: JSON nested too deeply") from None
     except ValidationError as exc:
         first = exc.errors()[0]
         where = ".".join(str(p) for p in first["loc"]) or "snapshot"
         raise UserError(f"bad snapshot: {where}: {first['msg']}") from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise UserError(f"snapshot is not JSON: {exc}") from None
     try:
         found = list(solutions(condition, state, bindings, base.definitions))
     except ClangEvalError as exc:

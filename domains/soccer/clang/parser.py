@@ -12,6 +12,7 @@ for any ``str`` input (the fuzz tests check this on random and mutated text).
 from __future__ import annotations
 
 import math
+import re
 import threading
 from typing import Any
 
@@ -419,8 +420,19 @@ def _convert(exc: UnexpectedInput, text: str) -> ClangSyntaxError:
     return ClangSyntaxError(reason, line, column, expected)
 
 
+# Quoted names and signed numbers are skipped; what is left of + - * / are operators.
+_NESTING = re.compile(r'"[^"]*"|[-+](?=[.0-9])|(?P<open>[({])|(?P<close>[)}])|(?P<op>[-+*/])')
+
+
 def _check_depth(text: str) -> None:
-    if text.count("(") + text.count("{") <= MAX_DEPTH:
+    """Refuse texts nested deeper than :data:`MAX_DEPTH`, counted as written canonically.
+
+    Brackets count one level each; point arithmetic counts one level per
+    operator, since ``(A + B + C)`` is written ``((A + B) + C)`` -- a chain of
+    500 terms in one bracket is 499 levels deep for the printer and for
+    hashing, which both recurse.
+    """
+    if text.count("(") + text.count("{") + sum(map(text.count, "+-*/")) <= MAX_DEPTH:
         return
     depth, line, column = 0, 1, 0
     for ch in text:
@@ -433,6 +445,24 @@ def _check_depth(text: str) -> None:
             depth -= 1
         elif ch == "\n":
             line, column = line + 1, 0
+    # Each open bracket: [its offset, operators directly in it, deepest bracket inside].
+    stack: list[list[int]] = [[0, 0, 0]]
+    for match in _NESTING.finditer(text):
+        if match.group("open"):
+            stack.append([match.start(), 0, 0])
+        elif match.group("op"):
+            stack[-1][1] += 1
+        elif match.group("close"):
+            if len(stack) == 1:
+                return  # unbalanced: the parser reports it
+            start, ops, inner = stack.pop()
+            weight = max(1, ops) + inner
+            if weight > MAX_DEPTH:
+                line, column = line_column(text, start)
+                raise ClangSyntaxError(
+                    f"nested deeper than {MAX_DEPTH} levels when written out "
+                    f"(point arithmetic counts one level per operator)", line, column)
+            stack[-1][2] = max(stack[-1][2], weight)
 
 
 def parse(text: str, start: str = "command") -> Any:

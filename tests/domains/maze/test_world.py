@@ -196,3 +196,40 @@ def test_bad_world_parameters_are_config_errors(world, message):
     config = parse_config({"domain": "maze", "end_time": 10, "world": world})
     with pytest.raises(ConfigError, match=message):
         build(config)
+
+
+def _maze_config(log: str, episodes: int = 1):
+    from mpades.config import parse_config
+
+    return parse_config({"domain": "maze", "end_time": 100_000, "seed": 1,
+                         "world": {"width": 9, "height": 9, "episodes": episodes,
+                                   "max_steps": 50, "observation_log": log},
+                         "agents": [{"name": "w", "type": "wall_follower"}]})
+
+
+def test_a_relative_observation_log_is_written_under_the_runs_folder(tmp_path, monkeypatch):
+    from domains.maze.obslog import read_log
+    from mpades.runner import run
+
+    monkeypatch.chdir(tmp_path)
+    for out in ("a", "b"):  # two runs (as two workers of a sweep) never share the file
+        run(_maze_config("logs/obs.jsonl"), tmp_path / out)
+        assert read_log(tmp_path / out / "logs" / "obs.jsonl").header["agents"] == {"w": "w"}
+    assert not (tmp_path / "logs").exists()
+    absolute = tmp_path / "elsewhere" / "obs.jsonl"
+    run(_maze_config(str(absolute)), tmp_path / "c")  # told otherwise: used as given
+    assert read_log(absolute).header["agents"] == {"w": "w"}
+
+
+@pytest.mark.parametrize("log, message", [
+    ("../../escape.jsonl", "leaves the run's folder"),
+    ("obs.jsonl", "this run has no output folder"),
+])
+def test_an_observation_log_outside_the_run_is_refused(tmp_path, log, message):
+    from mpades.config import ConfigError
+    from mpades.runner import run
+
+    out = tmp_path / "out" if log.startswith("..") else None
+    with pytest.raises(ConfigError, match=message):
+        run(_maze_config(log), out)
+    assert not (tmp_path / "escape.jsonl").exists()

@@ -119,3 +119,59 @@ def test_through_the_mpades_command_line(monkeypatch, capsys):
     assert main(["clang", "eval", "(true"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("mpades clang: error: condition 1:6 ")
+
+
+# ---- issue 18: input that is not UTF-8, deep JSON, arithmetic chains -------------------
+
+def _mpades(args, stdin: bytes, env_extra=None):
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, **(env_extra or {})}
+    return subprocess.run([sys.executable, "-c", "import sys; from mpades.cli import main; "
+                           "sys.exit(main())", "clang", *args],
+                          input=stdin, capture_output=True, env=env, timeout=120)
+
+
+@pytest.mark.parametrize("encoding", ["utf-8", "ascii", ""])
+def test_check_reports_lines_that_are_not_utf8_whatever_the_locale(encoding):
+    env = {"PYTHONIOENCODING": encoding} if encoding else {}
+    proc = _mpades(["check"], b"(delete all)\n(rule (on \xff))\n(rule (on \xc3\xa9))\n", env)
+    assert proc.returncode == 1, proc.stderr
+    assert proc.stderr == b""
+    lines = proc.stdout.decode("ascii").splitlines()
+    assert lines[0] == "OK (delete all)"
+    assert lines[1] == "ERR 2:11 not UTF-8 text (byte 0xff)"
+    assert lines[2].startswith("ERR 3:11 unexpected character '\\xe9'")
+
+
+def test_eval_refuses_a_snapshot_that_is_not_utf8_or_nested_too_deeply(tmp_path, monkeypatch):
+    bad = tmp_path / "state.json"
+    bad.write_bytes(b'{"time": 1, "play_mode": "pl\xffay_on"}')
+    with pytest.raises(UserError, match="not UTF-8 text"):
+        clang(["eval", "(true)", "--state", str(bad)], monkeypatch=monkeypatch)
+    bad.write_text('{"time": ' + "[" * 100_000 + "]" * 100_000 + "}")
+    with pytest.raises(UserError, match="nested too deeply"):
+        clang(["eval", "(true)", "--state", str(bad)], monkeypatch=monkeypatch)
+    proc = _mpades(["eval", "(true)"], b"\xff\xfe", {"PYTHONIOENCODING": "utf-8"})
+    assert proc.returncode == 2
+    assert proc.stderr.decode().count("\n") == 1 and b"not UTF-8 text" in proc.stderr
+
+
+def test_a_long_point_arithmetic_chain_is_refused_not_a_recursion_error():
+    from domains.soccer.clang.parser import MAX_DEPTH, ClangSyntaxError, parse
+    from domains.soccer.clang.printer import to_clang
+
+    def message(terms: int) -> str:
+        chain = "(" + " + ".join(["(pt 1 -1)"] * terms) + ")"
+        return f'(define (definer "R" (rec (pt 0 0) {chain})))'
+
+    long = message(500)
+    assert len(long) < 8154  # within what the server accepts
+    with pytest.raises(ClangSyntaxError, match=f"nested deeper than {MAX_DEPTH} levels"):
+        parse(long)
+    ok = parse(message(MAX_DEPTH // 2))
+    assert parse(to_clang(ok)) == ok and isinstance(hash(ok), int)
+    out = io.StringIO()
+    assert check_lines([long + "\n"], out) == 1 and "nested deeper" in out.getvalue()
