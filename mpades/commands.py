@@ -249,7 +249,7 @@ def cmd_trace_verify(args: argparse.Namespace) -> int:
         info = verify_trace(args.path)
     except TraceError as exc:
         raise UserError(str(exc)) from None
-    if info.intact:
+    if info.intact and info.footer is not None and info.footer.get("status") != "error":
         print(f"OK {info.events} events, digest {info.digest}")
         return 0
     if info.footer is None:

@@ -239,6 +239,8 @@ def run(
     """
     out = Path(out_dir) if out_dir is not None else None
     if out is not None:
+        if out.exists() and not out.is_dir():
+            raise ConfigError(f"config error: {source}: the output folder {out} is a file")
         _refuse_replay_source(config, out, source)
     prepared = build(config, source)
     want_trace = config.trace and out is not None
@@ -251,7 +253,11 @@ def run(
                         seed=config.seed, recorder=recorder, host_options=options)
     except ValueError as exc:  # a world declaring impossible latencies
         raise ConfigError(f"config error: {source}: domain {config.domain!r}: {exc}") from None
-    stage = _Staging(out) if out is not None else None
+    try:
+        stage = _Staging(out) if out is not None else None
+    except OSError as exc:
+        raise ConfigError(f"config error: {source}: cannot write to {out}: {exc.strerror}"
+                          ) from None
     try:
         if stage is not None:
             prepared.world.output_dir = stage.path

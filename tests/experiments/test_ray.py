@@ -56,3 +56,21 @@ def test_ray_backend_records_failures_crashes_and_timeouts(
     assert "Traceback" in rows["mode=raises"]["traceback"]
     assert rows["mode=exits"]["error"].startswith("ray task failed: WorkerCrashedError")
     assert rows["mode=hangs"]["error"].startswith("timed out: still running after 5 s")
+
+
+def test_a_local_ray_instance_listens_on_loopback_and_ignores_ray_address(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import ray
+
+    from mpades.hosts.ray_host import init_ray
+
+    monkeypatch.setenv("RAY_ADDRESS", "192.0.2.77:6379")  # a cluster nobody asked to join
+    said = init_ray(None, num_cpus=1, include_dashboard=False)
+    try:
+        gcs = ray.get_runtime_context().gcs_address
+        node_ip = ray._private.worker.global_worker.node.node_ip_address
+    finally:
+        ray.shutdown()
+    assert gcs.startswith("127.0.0.1:") and node_ip == "127.0.0.1"
+    assert said == f"ray: started a local instance at {gcs} (RAY_ADDRESS ignored: give the " \
+                   "address to join a cluster)"

@@ -139,6 +139,15 @@ def test_unreadable_and_invalid_files_are_one_line(tmp_path: Path) -> None:
         load_study(tmp_path / "bad.toml")
 
 
+def test_a_study_that_is_not_utf8_or_nests_too_deeply_is_one_line(tmp_path: Path) -> None:
+    (tmp_path / "latin.toml").write_bytes(MINIMAL.encode().replace(b"echo", b"\xe9cho", 1))
+    with pytest.raises(StudyError, match=r"latin.toml: not UTF-8 text: byte 0xe9"):
+        load_study(tmp_path / "latin.toml")
+    (tmp_path / "deep.toml").write_text(MINIMAL + "x = " + "[" * 600 + "]" * 600 + "\n")
+    with pytest.raises(StudyError, match="nested deeper than 64 levels"):
+        load_study(tmp_path / "deep.toml")
+
+
 def test_bundled_studies_are_found_by_name() -> None:
     path = resolve_study_path("bench_example")
     assert path.name == "bench_example.toml" and path.is_file()

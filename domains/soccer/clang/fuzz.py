@@ -112,6 +112,7 @@ def check(text: str) -> tuple[bool, str | None]:
     except Exception as exc:  # exactly what must never happen
         return False, f"{type(exc).__name__} escaped the parser: {exc}"
     try:
+        hash(tree)  # trees are hashable (rule bases key on them), however deep
         canonical = to_clang(tree)
         again = parse(canonical)
     except Exception as exc:

@@ -97,3 +97,26 @@ def test_every_start_symbol_only_raises_syntax_errors(text, start):
         parse("(" + text, start)
     except ClangSyntaxError as exc:
         assert not exc.internal
+
+
+def test_check_answers_every_line_of_random_bytes_in_ascii():
+    import io
+
+    from domains.soccer.clang.cli import check_lines
+
+    rng = random.Random(18)
+    texts = list(fuzz.inputs(300, seed=18))
+    lines = []
+    for text in texts:
+        data = bytearray(text.encode())
+        for _ in range(rng.randint(0, 2)):  # a few bytes anywhere, UTF-8 or not
+            data.insert(rng.randint(0, len(data)), rng.randrange(1, 256))
+        lines.append(bytes(data).replace(b"\n", b" ") + b"\n")
+    chain = "(" + " + ".join(["(pt 1 1)"] * 400) + ")"
+    lines.append(f'(define (definer "R" (rec (pt 0 0) {chain})))\n'.encode())
+    out = io.StringIO()
+    check_lines(lines, out)
+    answers = out.getvalue().splitlines()
+    assert len(answers) == sum(1 for line in lines if line.strip())
+    assert all(a.startswith(("OK ", "ERR ")) and a.isascii() for a in answers)
+    assert "nested deeper" in answers[-1]
