@@ -115,6 +115,13 @@ def call(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str]
     return code, err
 
 
+def one_error(err: str) -> bool:
+    """A user error: one line, or a config error's heading with one indented line per field."""
+    first, *rest = err.rstrip("\n").split("\n")
+    return first.startswith("mpades ") and ": error: " in first and all(
+        line.startswith("  ") for line in rest)
+
+
 def assert_complete_run_folder(out: Path) -> None:
     """What a finished run leaves: a summary that parses, a trace that verifies."""
     summary = json.loads((out / "summary.json").read_text())
@@ -142,7 +149,7 @@ def test_mutated_run_configs_run_or_are_refused_in_one_line(tmp_path, capsys, se
         else:
             refused += 1
             assert code == 2, (path.read_bytes(), err)
-            assert err.count("\n") == 1, (path.read_bytes(), err)
+            assert one_error(err), (path.read_bytes(), err)
             assert not out.exists()
     assert ran >= 3 and refused >= 20  # both paths exercised
 
@@ -151,6 +158,7 @@ def test_mutated_traces_verify_or_are_refused_and_never_replay_unverified(tmp_pa
     source = tmp_path / "measured.toml"
     source.write_text(BASE)
     assert main(["run", str(source), "--out", str(tmp_path / "m")]) == 0
+    capsys.readouterr()
     good = (tmp_path / "m" / TRACE_FILE).read_bytes()
     lines = good.splitlines(keepends=True)
     rng = random.Random(18)
@@ -184,7 +192,7 @@ def test_mutated_traces_verify_or_are_refused_and_never_replay_unverified(tmp_pa
             assert code == 0, "a trace that does not verify was replayed"
             assert_complete_run_folder(out)
         else:
-            assert rcode == 2 and rerr.count("\n") == 1, rerr
+            assert rcode == 2 and one_error(rerr), rerr
             assert not out.exists()
     assert outcomes.get(1, 0) + outcomes.get(2, 0) >= 30
 
