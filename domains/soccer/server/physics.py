@@ -20,9 +20,11 @@ in place, with the formulas and order of rcssserver 19 (``rcssserver19.md``
   :meth:`~Physics.update_stamina` and, after the display/log,
   :meth:`~Physics.reset_state_flags`.
 
-Motion is vectorised with numpy over the 23 objects; goal posts and
-collisions are detected in bulk and resolved one by one for the few objects
-involved.  All randomness comes from the generator given to the constructor.
+Motion, noise and collisions are vectorised with numpy over the 23 objects
+(positions and velocities seen as complex numbers ``x + iy``, sharing the
+state's memory); goal posts are detected in bulk and resolved one object at
+a time by :mod:`~domains.soccer.server.posts`, for the few objects near a
+post.  All randomness comes from the generator given to the constructor.
 The referee hears about touches through :class:`TouchHooks`.
 """
 
@@ -478,7 +480,9 @@ class Physics(CommandEffects):
     # ---- step part 3: stamina ----------------------------------------------------------------
 
     def update_stamina(self) -> None:
-        """``Player::updateStamina`` for every enabled player (after motion)."""
+        """``Player::updateStamina`` for every enabled player (after motion), and the catch-ban
+        countdown of ``Player::updateCapacity`` that follows it (the hearing capacity it also
+        restores is the audio module's)."""
         s, p = self.state, self.params
         on = s.enabled
         t = s.ptype
@@ -500,6 +504,7 @@ class Physics(CommandEffects):
         stamina += inc
         if p.stamina_capacity >= 0.0:
             s.capacity -= inc
+        s.catch_ban -= on & (s.catch_ban > 0)
 
     def recover_all(self, i: int) -> None:
         """``Player::recoverAll``: full stamina, recovery 1, the type's effort_max, full capacity.

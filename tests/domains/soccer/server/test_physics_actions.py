@@ -338,6 +338,18 @@ def test_catch_faults_for_field_players_ban_and_mode() -> None:
     assert ph.catch(0, 0.0) and s.referee_said == []  # no catch message in the shoot-out
 
 
+def test_catch_ban_counts_down_after_each_step() -> None:
+    ph, s, _ = catch_setup((1.3, 0.0))
+    assert not ph.catch(0, 0.0)  # outside the area: the ban starts anyway
+    for k in range(5):
+        assert s.catch_ban[0] == 5 - k
+        s.pos[BALL] = (-49.0, 0.0)
+        assert not ph.catch(0, 0.0)  # banned: a fault, and the ban is not restarted
+        ph.update_stamina()
+    assert s.catch_ban[0] == 0
+    assert ph.catch(0, 0.0)
+
+
 def test_catch_outside_the_area_starts_the_ban_without_counting() -> None:
     ph, s, hooks = catch_setup((1.3, 0.0))  # l_max 1.2 for the default stretch 1
     assert not ph.catch(0, 0.0)

@@ -157,3 +157,36 @@ def test_command_flags_reset_at_step_start_except_when_frozen() -> None:
     ph.reset_command_flags()
     assert not s.command_done[1]
 
+
+
+def test_a_long_scrimmage_stays_physical() -> None:
+    """1000 cycles of 22 chasers with noise: finite, within speed limits, overlaps resolved."""
+    ph, s, hooks = make(players=tuple(range(22)), noise=True, seed=12, kick_rand=0.1)
+    s.ptype[:, 7] = 0.1
+    rng = np.random.default_rng(5)
+    s.pos[:22] = rng.uniform((-20, -15), (20, 15), (22, 2))
+    s.pos[BALL] = (0.0, 0.0)
+    kicks = 0
+    for _ in range(1000):
+        rel = s.pos[BALL] - s.pos[:22]
+        dist = np.hypot(rel[:, 0], rel[:, 1]).tolist()
+        ang = np.degrees(np.arctan2(rel[:, 1], rel[:, 0]) - s.body_committed)
+        ang = ((ang + 180.0) % 360.0 - 180.0).tolist()
+        for i in range(22):
+            s.command_done[i] = True
+            if dist[i] < 1.0:
+                kicks += ph.kick(i, 60.0, float(rng.uniform(-180, 180)))
+            elif abs(ang[i]) > 20.0:
+                ph.turn(i, ang[i])
+            else:
+                ph.dash(i, 100.0)
+        step(ph)
+        assert np.isfinite(s.pos).all() and np.isfinite(s.vel).all()
+        speed = np.hypot(s.vel[:, 0], s.vel[:, 1])
+        # after decay: at most max speed (plus 10 % noise) times decay, or -0.1 times that
+        assert (speed[:22] <= 1.05 * 1.1 * 0.4 + 1e-9).all() and speed[BALL] <= 3.0 * 1.05 * 0.94
+        assert (s.stamina >= 0).all() and (s.stamina <= 8000).all()
+    assert kicks > 20 and ("ball_touched" in hooks.names())
+    gaps = np.hypot(*(s.pos[:22, None, :] - s.pos[None, :22, :]).transpose(2, 0, 1))
+    gaps[np.diag_indices(22)] = np.inf
+    assert gaps.min() > 0.5  # the chasers crowd the ball but do not sit inside each other
