@@ -66,9 +66,9 @@ class Referee:
     runs once, at the kick-off at time 0, before ``kick_off_l`` is announced
     (the hetero type assignment); ``collisions()`` (physics) runs after players
     are pushed away from the ball, as the server does.  ``enabled=False`` is the
-    server's trainer mode (``coach=true``): no rule referee exists, while
-    :meth:`change_mode`, :meth:`kick_off` and the stadium's own bookkeeping
-    (catch message, ball holder) still work.
+    server's trainer mode (``coach=true``): no rule referee exists (hooks and
+    :meth:`analyse` do nothing), while :meth:`change_mode`, :meth:`kick_off`,
+    :meth:`drop_ball` and :meth:`call_foul` still work.
     """
 
     def __init__(self, params: ServerParams, state: GameState, rng: np.random.Generator, *,
@@ -195,7 +195,6 @@ class Referee:
 
     def kick_taken(self, i: int, accel_r: float | None = None) -> None:
         """Player ``i`` kicked the ball (after the kick's push; ``accel_r`` defaults to |ball acc|)."""
-        self.clear_ball_catcher()
         a = self._accel(accel_r)
         for rule in self.rules:
             rule.kick_taken(i, a)
@@ -207,7 +206,6 @@ class Referee:
 
     def tackle_taken(self, i: int, foul: bool = False, accel_r: float | None = None) -> None:
         """Player ``i``'s tackle moved the ball (``foul``: the tackle was intentional, ``on``)."""
-        self.clear_ball_catcher()
         a = self._accel(accel_r)
         for rule in self.rules:
             rule.tackle_taken(i, a, bool(foul))
@@ -218,24 +216,17 @@ class Referee:
             rule.failed_tackle(i, bool(foul))
 
     def ball_caught(self, i: int) -> None:
-        """Goalie ``i`` caught the ball (``Stadium::ballCaught``; it counts as a touch too).
+        """Goalie ``i`` caught the ball (the referees' part of ``Stadium::ballCaught``).
 
-        Physics must not call :meth:`ball_touched` for the catch itself.  After
-        a legal catch (a ``free_kick`` for the goalie's side) ``i`` holds the ball.
+        Physics does the stadium's part around it, as the server does: the
+        ``goalie_catch_ball_X`` message, collisions, :meth:`ball_touched` first,
+        and afterwards ``state.ball_catcher = i`` if the mode is then a free kick.
         """
-        if self.state.play_mode not in PENALTY_MODES:
-            self.say(f"goalie_catch_ball_{side_str(side_of(i))}")
-        for rule in self.rules:
-            rule.ball_touched(i)
         for rule in self.rules:
             rule.ball_caught(i)
-        if self.state.play_mode in (PM.free_kick_l, PM.free_kick_r):
-            self.state.ball_catcher = i
 
     def ball_punched(self, i: int) -> None:
-        """Goalie ``i``'s catch failed and the ball bounced off him (counts as a touch)."""
-        for rule in self.rules:
-            rule.ball_touched(i)
+        """Goalie ``i``'s catch failed and the ball bounced off him (after :meth:`ball_touched`)."""
         for rule in self.rules:
             rule.ball_punched(i)
 

@@ -98,7 +98,22 @@ class Game:
         if at_player:
             s.pos[BALL] = s.pos[i] + (0.5, 0.0)
         s.vel[BALL] = vel
+        s.ball_catcher = -1   # physics lets go of a held ball
         self.ref.kick_taken(i, float(np.hypot(*vel)))
+
+    def catch(self, i: int) -> None:
+        """A successful catch as physics reports it (``Stadium::ballCaught``)."""
+        s = self.state
+        s.referee_said.append("goalie_catch_ball_" + ("l" if i < 11 else "r"))
+        self.ref.ball_touched(i)
+        self.ref.ball_caught(i)
+        if s.play_mode in (PM.free_kick_l, PM.free_kick_r):
+            s.ball_catcher = i
+
+    def punch(self, i: int) -> None:
+        """A failed catch that bounced the ball (``Stadium::ballPunched``)."""
+        self.ref.ball_touched(i)
+        self.ref.ball_punched(i)
 
     def dash(self, i: int) -> None:
         """What a dash leaves behind for the referee: the dash count and ``dashed()``."""
