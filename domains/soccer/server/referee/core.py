@@ -65,17 +65,21 @@ class Referee:
     ``recover_all``) at the kick-off of each normal half; ``on_first_kick_off()``
     runs once, at the kick-off at time 0, before ``kick_off_l`` is announced
     (the hetero type assignment); ``collisions()`` (physics) runs after players
-    are pushed away from the ball, as the server does.  ``enabled=False`` is the
-    server's trainer mode (``coach=true``): no rule referee exists (hooks and
-    :meth:`analyse` do nothing), while :meth:`change_mode`, :meth:`kick_off`,
-    :meth:`drop_ball` and :meth:`call_foul` still work.
+    are pushed away from the ball, as the server does; ``on_half_time()`` runs
+    at every half's end (the server turns the wind round: ``Weather::halfTime``).
+
+    ``enabled=False`` is the server's trainer mode (``coach=true``): no rule
+    referee exists (hooks and :meth:`analyse` do nothing), while
+    :meth:`change_mode`, :meth:`kick_off`, :meth:`drop_ball` and
+    :meth:`call_foul` still work.
     """
 
     def __init__(self, params: ServerParams, state: GameState, rng: np.random.Generator, *,
                  enabled: bool = True,
                  recover: Callable[[int], None] | None = None,
                  on_first_kick_off: Callable[[], None] | None = None,
-                 collisions: Callable[[], None] | None = None) -> None:
+                 collisions: Callable[[], None] | None = None,
+                 on_half_time: Callable[[], None] | None = None) -> None:
         self.params = params
         self.state = state
         self.rng = rng
@@ -83,6 +87,7 @@ class Referee:
         self._recover = recover
         self._on_first_kick_off = on_first_kick_off
         self._collisions = collisions
+        self._on_half_time = on_half_time
         self.half_time = _cycles(params.half_time, params)
         self.extra_half_time = _cycles(max(params.extra_half_time, 0), params)
         self.ball_size = params.ball_size
@@ -293,6 +298,8 @@ class Referee:
         if half_time_count == p.nr_normal_halfs:
             # extra halves start with the stamina capacity restored, nothing else
             self.state.capacity[self.state.enabled] = p.stamina_capacity
+        if self._on_half_time is not None:
+            self._on_half_time()
 
     # --- awards (Referee::award*) ------------------------------------------------------------
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from domains.soccer.server.field import PlayMode
 from domains.soccer.server.referee import placement
-from domains.soccer.server.referee.base import SubReferee
+from domains.soccer.server.referee.base import CLEAR_PLAYER_TIME, STOPPAGE_WAIT, SubReferee
 from domains.soccer.server.referee.modes import GOAL_MODES, PENALTY_MODES, PM
 from domains.soccer.server.state import (
     BACK_PASS,
@@ -24,10 +24,6 @@ from domains.soccer.server.state import (
     side_of,
 )
 
-AFTER_BACKPASS_WAIT = 30
-AFTER_CATCH_FAULT_WAIT = 30
-AFTER_FOUL_WAIT = 30
-CLEAR_PLAYER_TIME = 5
 _FOUL_DETECT = TYPE_FIELDS.index("foul_detect_probability")
 
 
@@ -132,19 +128,15 @@ class CatchRef(SubReferee):
         if pm in (PM.back_pass_l, PM.back_pass_r):
             offender = LEFT if pm == PM.back_pass_l else RIGHT
             self.after_back_pass_time += 1
-            if self.after_back_pass_time > AFTER_BACKPASS_WAIT - CLEAR_PLAYER_TIME:
-                ref.clear_players_from_ball(offender)
-            if self.after_back_pass_time > AFTER_BACKPASS_WAIT:
-                ref.change_mode(PM.indirect_free_kick_r if offender == LEFT
-                                else PM.indirect_free_kick_l)
+            self.wait_then_restart(self.after_back_pass_time, offender,
+                                   PM.indirect_free_kick_r if offender == LEFT
+                                   else PM.indirect_free_kick_l)
             return
         if pm in (PM.catch_fault_l, PM.catch_fault_r):
             offender = LEFT if pm == PM.catch_fault_l else RIGHT
             self.after_catch_fault_time += 1
-            if self.after_catch_fault_time > AFTER_CATCH_FAULT_WAIT - CLEAR_PLAYER_TIME:
-                ref.clear_players_from_ball(offender)
-            if self.after_catch_fault_time > AFTER_CATCH_FAULT_WAIT:
-                ref.change_mode(PM.free_kick_r if offender == LEFT else PM.free_kick_l)
+            self.wait_then_restart(self.after_catch_fault_time, offender,
+                                   PM.free_kick_r if offender == LEFT else PM.free_kick_l)
             return
         c = s.ball_catcher
         if (c >= 0 and pm not in GOAL_MODES and pm != PM.time_over
@@ -286,9 +278,10 @@ class FoulRef(SubReferee):
         else:
             return
         self.after_foul_time += 1
-        if self.after_foul_time > AFTER_FOUL_WAIT - CLEAR_PLAYER_TIME:
+        if self.after_foul_time > STOPPAGE_WAIT - CLEAR_PLAYER_TIME:
             ref.clear_players_from_ball(offender)
-        if self.after_foul_time > AFTER_FOUL_WAIT:
+        if self.after_foul_time > STOPPAGE_WAIT:
+            # indirect if the ball (at the foul) is in the fouling side's penalty area
             indirect = placement.in_penalty_area(offender, s.pos[BALL], ref.ball_size)
             if offender == LEFT:
                 ref.change_mode(PM.indirect_free_kick_r if indirect else PM.free_kick_r)

@@ -6,12 +6,9 @@ import numpy as np
 
 from domains.soccer.server.field import PlayMode
 from domains.soccer.server.referee import placement
-from domains.soccer.server.referee.base import SubReferee
+from domains.soccer.server.referee.base import CLEAR_PLAYER_TIME, STOPPAGE_WAIT, SubReferee
 from domains.soccer.server.referee.modes import NEUTRAL, PENALTY_MODES, PM
 from domains.soccer.server.state import BALL, LEFT, N_PLAYERS, RIGHT, SIDES, side_of
-
-AFTER_OFFSIDE_WAIT = 30
-CLEAR_PLAYER_TIME = 5
 
 _NO_OFFSIDE_RESTARTS = frozenset({
     PM.goal_kick_l, PM.goal_kick_r, PM.kick_in_l, PM.kick_in_r, PM.corner_kick_l, PM.corner_kick_r,
@@ -93,11 +90,11 @@ class OffsideRef(SubReferee):
         if pm in (PM.offside_l, PM.offside_r):
             offender = LEFT if pm == PM.offside_l else RIGHT
             self.after_offside_time += 1
-            if self.after_offside_time > AFTER_OFFSIDE_WAIT - CLEAR_PLAYER_TIME:
+            if self.after_offside_time > STOPPAGE_WAIT - CLEAR_PLAYER_TIME:
                 ref.clear_players_from_ball(offender)
             placement.check_players_after_offside(s, offender, self.offside_pos,
                                                   p.offside_kick_margin)
-            if self.after_offside_time > AFTER_OFFSIDE_WAIT:
+            if self.after_offside_time > STOPPAGE_WAIT:
                 ref.change_mode(PM.free_kick_r if offender == LEFT else PM.free_kick_l)
             return
         if pm != PM.play_on:

@@ -15,9 +15,6 @@ from domains.soccer.server.referee.modes import (
 )
 from domains.soccer.server.state import BALL, C_DASH, FREE_KICK_FAULT, LEFT, RIGHT, side_of
 
-AFTER_FREE_KICK_FAULT_WAIT = 30
-CLEAR_PLAYER_TIME = 5
-
 
 class FreeKickRef(SubReferee):
     """Set plays: a kick starts play_on; the taker may not play the ball again after dashing.
@@ -115,10 +112,8 @@ class FreeKickRef(SubReferee):
         if pm in (PM.free_kick_fault_l, PM.free_kick_fault_r):
             offender = LEFT if pm == PM.free_kick_fault_l else RIGHT
             self.after_free_kick_fault_time += 1
-            if self.after_free_kick_fault_time > AFTER_FREE_KICK_FAULT_WAIT - CLEAR_PLAYER_TIME:
-                ref.clear_players_from_ball(offender)
-            if self.after_free_kick_fault_time > AFTER_FREE_KICK_FAULT_WAIT:
-                ref.change_mode(PM.free_kick_r if offender == LEFT else PM.free_kick_l)
+            self.wait_then_restart(self.after_free_kick_fault_time, offender,
+                                   PM.free_kick_r if offender == LEFT else PM.free_kick_l)
             return
         if pm in (PM.back_pass_l, PM.back_pass_r, PM.catch_fault_l, PM.catch_fault_r):
             return  # CatchRef's

@@ -7,6 +7,8 @@ would call them.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from domains.soccer.params import ServerParams
@@ -35,6 +37,32 @@ def spread_positions() -> np.ndarray:
     return pos
 
 
+def clock_step(state: GameState, analyse: Callable[[], None], move: Callable[[], None],
+               turn: Callable[[], None] | None = None) -> None:
+    """The middle of ``Stadium::step`` (spec §3): motion, the clock and ``analyse`` by play mode."""
+    pm = state.play_mode
+    if pm == PM.before_kick_off:
+        if turn is not None:
+            turn()
+        state.stoppage += 1
+        analyse()
+    elif pm in STOPPAGE_MODES:
+        state.ball_catcher = -1
+        move()
+        state.stoppage += 1
+        analyse()
+        if state.play_mode != pm:
+            state.time += 1
+            state.stoppage = 0
+    elif pm != PM.time_over:
+        move()
+        state.time += 1
+        state.stoppage = 0
+        analyse()
+    else:
+        state.stoppage += 1
+
+
 class Game:
     """State + referee, with the recover / first-kick-off callbacks recorded."""
 
@@ -51,8 +79,13 @@ class Game:
         self.state = s
         self.recovered: list[int] = []
         self.first_kick_offs = 0
+        self.half_times = 0
         self.ref = Referee(self.params, s, np.random.default_rng(seed), enabled=enabled,
-                           recover=self.recovered.append, on_first_kick_off=self._first)
+                           recover=self.recovered.append, on_first_kick_off=self._first,
+                           on_half_time=self._half_time)
+
+    def _half_time(self) -> None:
+        self.half_times += 1
 
     def _first(self) -> None:
         self.first_kick_offs += 1
@@ -61,28 +94,9 @@ class Game:
 
     def step(self, n: int = 1) -> None:
         """n simulator steps: clock and stoppage as Stadium::step, ball by its velocity, analyse."""
-        s = self.state
         for _ in range(n):
-            pm = s.play_mode
-            if pm == PM.before_kick_off:
-                s.stoppage += 1
-                self.ref.analyse()
-            elif pm in STOPPAGE_MODES:
-                s.ball_catcher = -1
-                self._move()
-                s.stoppage += 1
-                self.ref.analyse()
-                if s.play_mode != pm:
-                    s.time += 1
-                    s.stoppage = 0
-            elif pm != PM.time_over:
-                self._move()
-                s.time += 1
-                s.stoppage = 0
-                self.ref.analyse()
-            else:
-                s.stoppage += 1
-            s.dash_cycles[s.dash_cycles >= 0] -= 1
+            clock_step(self.state, self.ref.analyse, self._move)
+            self.state.dash_cycles[self.state.dash_cycles >= 0] -= 1
 
     def _move(self) -> None:
         s = self.state

@@ -52,6 +52,7 @@ def test_half_time_at_3000_then_right_kicks_off_second_half_with_recovery():
     assert s.play_mode == PM.before_kick_off
     assert g.said() == ["half_time", "before_kick_off"]
     assert s.pos[BALL].tolist() == [0.0, 0.0]
+    assert g.half_times == 1   # the world turns the wind round here
     # back into their own halves at random spots; the side not kicking off (left) out of the circle
     assert -52.5 <= s.pos[lp(9), 0] <= 0.0 and abs(s.pos[lp(9), 1]) <= 34.0
     assert np.hypot(*s.pos[lp(9)]) >= 9.15 + 0.3 - 1e-9
