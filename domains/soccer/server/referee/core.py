@@ -63,7 +63,7 @@ class Referee:
     ``rng`` draws the random own-half spots before a kick-off and the foul
     detection.  ``recover(i)`` restores player ``i``'s stamina (physics'
     ``recover_all``) at the kick-off of each normal half; ``on_first_kick_off()``
-    runs once, at the kick-off at time 0, before ``kick_off_l`` is announced
+    runs at the kick-off at time 0, before ``kick_off_l`` is announced
     (the hetero type assignment); ``collisions()`` (physics) runs after players
     are pushed away from the ball, as the server does; ``on_half_time()`` runs
     at every half's end (the server turns the wind round: ``Weather::halfTime``).
@@ -119,7 +119,7 @@ class Referee:
 
         The side follows the server (left in even halves, right in odd ones);
         ``side`` forces it.  Players are recovered (``recover``) in normal
-        time, ``on_first_kick_off`` runs at time 0 before the left kick-off.
+        time, ``on_first_kick_off`` runs at time 0 before the kick-off is announced.
         Returns False (and does nothing) when the time is not a half's start.
         """
         p = self.params
@@ -138,7 +138,7 @@ class Referee:
         if p.nr_normal_halfs >= 0 and t < half * p.nr_normal_halfs:
             self.recover_players()
         self.place_ball(np.zeros(2), side)
-        if side == LEFT and t == 0 and self._on_first_kick_off is not None:
+        if t == 0 and self._on_first_kick_off is not None:
             self._on_first_kick_off()
         self.change_mode(by_side(side, PM.kick_off_l, PM.kick_off_r))
         return True
@@ -265,10 +265,6 @@ class Referee:
             return
         for i in np.flatnonzero(self.state.enabled):
             self._recover(int(i))
-
-    def collisions(self) -> None:
-        if self._collisions is not None:
-            self._collisions()
 
     def score(self, side: int) -> None:
         if self.team_enabled(side):

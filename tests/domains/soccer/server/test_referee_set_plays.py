@@ -215,3 +215,24 @@ def test_moving_ball_is_not_stuck():
 def test_params_defaults_used_here():
     p = ServerParams()
     assert (p.drop_ball_time, p.ball_stuck_area, p.offside_kick_margin) == (100, 3.0, 9.15)
+
+
+def test_trainer_drop_ball_keeps_the_spot_clears_everyone_and_plays_on():
+    g = Game()
+    s = g.state
+    s.pos[lp(2)] = (44.0, 3.0)
+    s.pos[rp(2)] = (46.0, 3.0)
+    g.ref.drop_ball(np.array([45.0, 3.0]))
+    assert g.said() == ["drop_ball", "play_on"] and s.play_mode == PM.play_on
+    assert s.pos[BALL].tolist() == [45.0, 3.0]   # Stadium::dropBall: not moved out of the area
+    for i in (lp(2), rp(2)):
+        assert np.hypot(*(s.pos[i] - s.pos[BALL])) == pytest.approx(9.45 + 1e-5)
+
+
+def test_monitor_foul_call_gives_a_free_kick_at_the_spot_on_the_pitch():
+    g = Game()
+    g.play_on()
+    g.ref.call_foul(-1, np.array([10.0, 40.0]))   # a foul by left: right's free kick
+    assert g.said() == ["foul_l", "free_kick_r"]
+    assert g.state.play_mode == PM.free_kick_r
+    assert g.state.pos[BALL].tolist() == [10.0, 34.0]

@@ -171,3 +171,10 @@ def test_short_halves_play_through_two_halves():
     g.state.score[:] = (0, 1)
     g.step(20)
     assert g.state.play_mode == PM.time_over and g.state.time == 40
+
+
+def test_kick_off_side_can_be_forced():
+    g = Game()
+    assert g.ref.kick_off(-1)
+    assert g.state.play_mode == PM.kick_off_r and g.ref.kick_off_side == -1
+    assert g.first_kick_offs == 1   # types are assigned at the kick-off at time 0
