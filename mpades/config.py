@@ -42,6 +42,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from mpades.hosts.protocol import nests_deeper
 from mpades.plugins import PluginError, load_domain, load_object
 
 
@@ -69,23 +70,6 @@ class TomlError(ValueError):
     """A TOML file that cannot be read; ``str()`` says why in one line (without the path)."""
 
 
-def nesting_depth(data: Any) -> int:
-    """How deeply dicts and lists nest in ``data`` (0 for a scalar); iterative, so any depth."""
-    deepest = 0
-    stack = [(data, 1)]
-    while stack:
-        item, depth = stack.pop()
-        if isinstance(item, dict):
-            children = item.values()
-        elif isinstance(item, list | tuple):
-            children = item
-        else:
-            continue
-        deepest = max(deepest, depth)
-        stack.extend((c, depth + 1) for c in children)
-    return deepest
-
-
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Read a UTF-8 TOML file; raises :class:`TomlError` for anything unreadable.
 
@@ -108,7 +92,7 @@ def read_toml(path: str | Path) -> dict[str, Any]:
         raise TomlError(f"invalid TOML: {exc}") from None
     except RecursionError:
         raise TomlError(f"invalid TOML: nested deeper than {MAX_TOML_DEPTH} levels") from None
-    if nesting_depth(data) > MAX_TOML_DEPTH:
+    if nests_deeper(data, MAX_TOML_DEPTH):
         raise TomlError(f"invalid TOML: nested deeper than {MAX_TOML_DEPTH} levels")
     return data
 

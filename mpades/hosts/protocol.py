@@ -43,20 +43,25 @@ MAX_CPU_NS = 10**15       # about 11.6 days of CPU in one think cycle
 MAX_TICK_FIELD = 10**12   # ticks (spent, wakes) and cycle numbers
 
 
-def _depth_ok(data: Any, limit: int = MAX_DEPTH) -> bool:
+def nests_deeper(data: Any, limit: int) -> bool:
+    """Whether dicts and lists nest more than ``limit`` levels in ``data``.
+
+    Iterative, so any depth is measured without recursion; it stops at the
+    first branch past the limit.  (Run configs and studies use it too.)
+    """
     stack = [(data, 1)]
     while stack:
         item, depth = stack.pop()
         if isinstance(item, dict):
             children: Any = item.values()
-        elif isinstance(item, list):
+        elif isinstance(item, list | tuple):
             children = item
         else:
             continue
         if depth > limit:
-            return False
+            return True
         stack.extend((c, depth + 1) for c in children)
-    return True
+    return False
 
 
 def decode_body(body: bytes) -> dict[str, Any]:
@@ -117,7 +122,7 @@ def validate_reply(msg: dict[str, Any]) -> None:
     Raises :class:`ProtocolError`.
     """
     kind = msg["type"]
-    if not _depth_ok(msg):
+    if nests_deeper(msg, MAX_DEPTH):
         raise ProtocolError(f"{kind} message nests deeper than {MAX_DEPTH} levels")
     if kind == "ready":
         if not isinstance(msg["agents"], list):
