@@ -19,7 +19,6 @@ from pathlib import Path
 import pytest
 
 from mpades.cli import main
-from mpades.hosts.protocol import ProtocolError, decode_body, validate_done, validate_reply
 from mpades.trace import TRACE_FILE, verify_trace
 
 CASE_BUDGET_S = 10.0  # any single input taking longer than this is a hang
@@ -204,6 +203,8 @@ def _valid_done() -> dict:
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_mutated_agent_messages_only_ever_raise_protocol_errors(seed):
+    from mpades.hosts.protocol import ProtocolError, decode_body, validate_done, validate_reply
+
     rng = random.Random(seed)
     samples = [json.dumps(_valid_done()).encode(),
                json.dumps({"type": "error", "agent": "a-0", "cycle": 3, "message": "x"}).encode(),
