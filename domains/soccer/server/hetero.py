@@ -271,6 +271,17 @@ def generate_types(sp: ServerParams, pp: PlayerParams, rng: np.random.Generator)
     return generate_types_from_seed(sp, pp, hetero_seed(sp, pp, rng))
 
 
+def player_types_for_game(
+    sp: ServerParams, pp: PlayerParams, rng: np.random.Generator
+) -> tuple[PlayerParams, list[HeteroType]]:
+    """The game's types and the player parameters with ``random_seed`` set to the seed used,
+    as the server reports it (``HeteroPlayer::delta`` stores it in ``PlayerParam``), so the
+    ``player_param`` lines of the logs and the init messages name the seed of the types."""
+    seed = hetero_seed(sp, pp, rng)
+    pp = pp.changed(random_seed=seed)  # type: ignore[assignment]
+    return pp, generate_types_from_seed(sp, pp, seed)
+
+
 def apply_type(state: GameState, i: int, htype: HeteroType) -> None:
     """Give player ``i`` the type ``htype``: ``state.type_id[i]`` and the ``state.ptype`` row.
 

@@ -15,6 +15,7 @@ from domains.soccer.server.hetero import (
     generate_types,
     generate_types_from_seed,
     hetero_seed,
+    player_types_for_game,
 )
 from domains.soccer.server.state import TYPE_FIELDS, GameState
 from tests.domains.soccer.reference_messages import PLAYER_TYPES_SEED_42
@@ -70,6 +71,14 @@ def test_seed_precedence_player_then_server_then_rng():
     same = generate_types(SP, PlayerParams(), np.random.default_rng(3))
     assert same == generate_types_from_seed(SP, PlayerParams(), a)
     assert same != generate_types(SP, PlayerParams(), np.random.default_rng(4))
+
+
+def test_the_game_types_come_with_the_seed_in_the_player_params():
+    pp, types = player_types_for_game(SP, PlayerParams(), np.random.default_rng(3))
+    seed = hetero_seed(SP, PlayerParams(), np.random.default_rng(3))
+    assert pp.random_seed == seed and types == generate_types_from_seed(SP, pp, seed)
+    pp42, types42 = player_types_for_game(SP, PlayerParams(random_seed=42), np.random.default_rng(3))
+    assert pp42.random_seed == 42 and player_type_msg(types42[1], 19) == PLAYER_TYPES_SEED_42[1]
 
 
 def test_impossible_acceptance_falls_back_to_defaults():
