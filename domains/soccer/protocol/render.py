@@ -45,21 +45,27 @@ def _player_name(o: dict[str, Any]) -> str:
 
 def render_object(o: dict[str, Any]) -> str:
     """One object of a ``see``: ``((f c t) 24.5 -35)``, ``((p "T" 4) 11 29 0 -0 54 105)``, ..."""
-    parts = [f"({_player_name(o) if o['name'] == 'p' else o['name']})"]
+    name = o["name"]
+    if name != "p":
+        if o["dist"] is None:
+            return f"(({name}) {o['dir']})"
+        if o["dist_chg"] is None:
+            return f"(({name}) {o['dist']:g} {o['dir']})"
+        return f"(({name}) {o['dist']:g} {o['dir']} {o['dist_chg']:g} {o['dir_chg']:g})"
+    parts = [f"({_player_name(o)})"]
     if o["dist"] is not None:
         parts.append(_g(o["dist"]))
     parts.append(str(o["dir"]))
     if o["dist_chg"] is not None:
         parts.append(_g(o["dist_chg"]))
         parts.append(_g(o["dir_chg"]))
-    if o["name"] == "p":
-        if o["body"] is not None:
-            parts.append(str(o["body"]))
-            parts.append(str(o["head"]))
-        if o["point"] is not None:
-            parts.append(str(o["point"]))
-        if o["action"] is not None:
-            parts.append(o["action"])
+    if o["body"] is not None:
+        parts.append(str(o["body"]))
+        parts.append(str(o["head"]))
+    if o["point"] is not None:
+        parts.append(str(o["point"]))
+    if o["action"] is not None:
+        parts.append(o["action"])
     return "(" + " ".join(parts) + ")"
 
 

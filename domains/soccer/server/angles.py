@@ -27,6 +27,7 @@ def normalize(a: float) -> float:
 
 def normalize_array(a: np.ndarray) -> np.ndarray:
     """:func:`normalize`, element-wise."""
-    a = np.where(np.abs(a) > TWO_PI, np.fmod(a, TWO_PI), a)
+    if np.any(np.abs(a) > TWO_PI):  # rare: sums of several angles
+        a = np.where(np.abs(a) > TWO_PI, np.fmod(a, TWO_PI), a)
     a = np.where(a < -math.pi, a + TWO_PI, a)
     return np.where(a > math.pi, a - TWO_PI, a)

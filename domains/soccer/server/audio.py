@@ -207,7 +207,10 @@ class Audio:
         decay = self.params.hear_decay
         my_side = LEFT if i < N_TEAM else RIGHT
         ear = self.ears[i]
+        partial = ear.partial[LEFT] or ear.partial[RIGHT]
         while pending:
+            if not partial and self.capacity_our[i] < decay and self.capacity_opp[i] < decay:
+                break  # nothing more can be heard, in full or in part
             k = self._pick(pending, focus)
             j, message = pending.pop(k)
             side = LEFT if j < N_TEAM else RIGHT
@@ -245,8 +248,8 @@ class Audio:
         if focus >= 0:
             mine = [k for k, (j, _) in enumerate(pending) if j == focus]
             if mine:
-                return mine[0] if len(mine) == 1 else mine[int(self.rng.integers(len(mine)))]
-        return 0 if len(pending) == 1 else int(self.rng.integers(len(pending)))
+                return mine[0] if len(mine) == 1 else mine[int(self.rng.random() * len(mine))]
+        return 0 if len(pending) == 1 else int(self.rng.random() * len(pending))
 
     def _team_name(self, i: int, coach_side: int) -> str | None:
         """Player ``i``'s team name as the coach of ``coach_side`` hears it (fixed for opponents)."""

@@ -45,9 +45,10 @@ from domains.soccer.server.state import (
     unum_of,
 )
 
-__all__ = ["sense_body", "arm_state", "arm_rel_dir"]
+__all__ = ["sense_body", "sense_bodies", "arm_state", "arm_rel_dir"]
 
-_COUNT_COLUMN = {name: k for k, name in enumerate(COUNT_NAMES)}
+_BODY_COUNT_COLUMNS = tuple((name, COUNT_NAMES.index(name)) for name in SENSE_BODY_COUNTS)
+_COLLISIONS = ((BALL_COLLIDE, "ball"), (PLAYER_COLLIDE, "player"), (POST_COLLIDE, "post"))
 
 
 def _head(x: float, y: float) -> float:
@@ -85,48 +86,58 @@ def arm_rel_dir(state: GameState) -> np.ndarray:
 
 def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]:
     """Player ``i``'s ``sense_body`` now (sent every cycle right after the step)."""
+    return sense_bodies(params, state, [i])[0]
+
+
+def sense_bodies(params: ServerParams, state: GameState, players: list[int]) -> list[dict[str, Any]]:
+    """The ``sense_body`` of each of ``players`` now (one pass over the state's arrays)."""
     s = state
-    body = float(s.body_committed[i])
-    neck = float(s.neck_committed[i])
-    face = body + neck
-    vx, vy = s.vel[i].tolist()
-    speed = math.sqrt(vx * vx + vy * vy)
-    counts = s.counts[i].tolist()
-
+    t = s.time
     pointing, movable, expires = arm_state(params, s)
-    arm_dist, arm_dir = 0.0, 0
-    if pointing[i]:
-        tx = float(s.arm_target[i, 0] - s.pos[i, 0])
-        ty = float(s.arm_target[i, 1] - s.pos[i, 1])
-        c, sn = math.cos(-face), math.sin(-face)
-        rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
-        arm_dist = as_shown(round(math.hypot(rx, ry) * 10.0) * 0.1)
-        arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
-
-    target = int(s.attention[i])
-    flags = int(s.flags[i])
-    collision = [name for bit, name in ((BALL_COLLIDE, "ball"), (PLAYER_COLLIDE, "player"),
-                                        (POST_COLLIDE, "post")) if flags & bit]
-    card = "red" if s.red[i] else "yellow" if s.yellow[i] > 0 else "none"
-    return {
-        "type": "sense_body",
-        "time": s.time,
-        "view_quality": "high" if s.view_quality[i] == QUALITY_HIGH else "low",
-        "view_width": VIEW_WIDTH_NAMES[int(s.view_width[i])],
-        "stamina": as_shown(float(s.stamina[i])),
-        "effort": as_shown(float(s.effort[i])),
-        "capacity": as_shown(float(s.capacity[i])),
-        "speed": as_shown(round(speed / 0.01) * 0.01),
-        "speed_dir": int(normalize(_head(vx, vy) - body - neck) * RAD2DEG),
-        "head_angle": int(neck * RAD2DEG),
-        "counts": {name: counts[_COUNT_COLUMN[name]] for name in SENSE_BODY_COUNTS},
-        "arm": {"movable": int(movable[i]), "expires": int(expires[i]), "dist": arm_dist,
-                "dir": arm_dir, "count": counts[C_POINTTO]},
-        "focus": {"side": None if target < 0 else side_char(side_of(target)),
-                  "unum": None if target < 0 else unum_of(target),
-                  "count": counts[C_ATTENTIONTO]},
-        "tackle": {"expires": int(s.tackle_cycles[i]), "count": counts[C_TACKLE]},
-        "collision": collision,
-        "foul": {"charged": int(s.foul_cycles[i]), "card": card},
-        "focus_point": {"dist": as_shown(float(s.focus_dist[i])), "dir": as_shown(float(s.focus_dir[i]) * RAD2DEG)},
-    }
+    body_l, neck_l = s.body_committed.tolist(), s.neck_committed.tolist()
+    vel_l, counts_l = s.vel.tolist(), s.counts.tolist()
+    stamina_l, effort_l, capacity_l = s.stamina.tolist(), s.effort.tolist(), s.capacity.tolist()
+    quality_l, width_l = s.view_quality.tolist(), s.view_width.tolist()
+    attention_l, flags_l = s.attention.tolist(), s.flags.tolist()
+    tackle_l, foul_l = s.tackle_cycles.tolist(), s.foul_cycles.tolist()
+    red_l, yellow_l = s.red.tolist(), s.yellow.tolist()
+    fdist_l, fdir_l = s.focus_dist.tolist(), s.focus_dir.tolist()
+    out = []
+    for i in players:
+        body, neck = body_l[i], neck_l[i]
+        vx, vy = vel_l[i]
+        counts = counts_l[i]
+        arm_dist, arm_dir = 0.0, 0
+        if pointing[i]:
+            tx = float(s.arm_target[i, 0] - s.pos[i, 0])
+            ty = float(s.arm_target[i, 1] - s.pos[i, 1])
+            c, sn = math.cos(-(body + neck)), math.sin(-(body + neck))
+            rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
+            arm_dist = as_shown(round(math.hypot(rx, ry) * 10.0) * 0.1)
+            arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
+        target = attention_l[i]
+        flags = flags_l[i]
+        out.append({
+            "type": "sense_body",
+            "time": t,
+            "view_quality": "high" if quality_l[i] == QUALITY_HIGH else "low",
+            "view_width": VIEW_WIDTH_NAMES[width_l[i]],
+            "stamina": as_shown(stamina_l[i]),
+            "effort": as_shown(effort_l[i]),
+            "capacity": as_shown(capacity_l[i]),
+            "speed": as_shown(round(math.sqrt(vx * vx + vy * vy) / 0.01) * 0.01),
+            "speed_dir": int(normalize(_head(vx, vy) - body - neck) * RAD2DEG),
+            "head_angle": int(neck * RAD2DEG),
+            "counts": {name: counts[k] for name, k in _BODY_COUNT_COLUMNS},
+            "arm": {"movable": int(movable[i]), "expires": int(expires[i]), "dist": arm_dist,
+                    "dir": arm_dir, "count": counts[C_POINTTO]},
+            "focus": {"side": None if target < 0 else side_char(side_of(target)),
+                      "unum": None if target < 0 else unum_of(target),
+                      "count": counts[C_ATTENTIONTO]},
+            "tackle": {"expires": tackle_l[i], "count": counts[C_TACKLE]},
+            "collision": [name for bit, name in _COLLISIONS if flags & bit],
+            "foul": {"charged": foul_l[i],
+                     "card": "red" if red_l[i] else "yellow" if yellow_l[i] > 0 else "none"},
+            "focus_point": {"dist": as_shown(fdist_l[i]), "dir": as_shown(fdir_l[i] * RAD2DEG)},
+        })
+    return out

@@ -375,16 +375,20 @@ class Vision:
         no_team = noisy >= TEAM_TOO_FAR  # decide((d - 125.096) / 0): +inf from there on
 
         # players' body, head and arm, relative to the viewer's face
+        is_player = oo >= I_P0
         pl = np.maximum(oo - I_P0, 0)
-        fS = face[jj]
-        rel_body = np.rint(normalize_array(s.body_committed[pl] - fS) * RAD2DEG).astype(np.int64)
-        rel_head = np.rint(normalize_array(s.body_committed[pl] + s.neck_committed[pl] - fS)
-                           * RAD2DEG).astype(np.int64)
-        pointing = arm_state(self.params, s)[0]
-        point_of = pointing[pl] & (oo >= I_P0)
+        rel_body = np.zeros(len(oo), dtype=np.int64)
+        rel_head = np.zeros(len(oo), dtype=np.int64)
         point = np.zeros(len(oo), dtype=np.int64)
-        if point_of.any():
-            point[point_of] = self._point_dirs(fS[point_of], pl[point_of], dS[point_of])
+        pointing = arm_state(self.params, s)[0]
+        point_of = pointing[pl] & is_player
+        if is_player.any():
+            pp, fp = pl[is_player], face[jj[is_player]]
+            rel_body[is_player] = np.rint(normalize_array(s.body_committed[pp] - fp) * RAD2DEG)
+            rel_head[is_player] = np.rint(normalize_array(s.body_committed[pp] + s.neck_committed[pp] - fp)
+                                          * RAD2DEG)
+            if point_of.any():
+                point[point_of] = self._point_dirs(face[jj[point_of]], pl[point_of], dS[point_of])
 
         names = s.team_names
         fixed = (prm.fixed_teamname_l or names[0], prm.fixed_teamname_r or names[1])
@@ -419,7 +423,10 @@ class Vision:
         noisy, dist, dchg = noisy.copy(), dist.copy(), dchg.copy()
         noisy[rows] = obs
         dist[rows] = _g6(obs)
-        dchg[rows] = kg / 100.0
+        shown_chg = kg / 100.0  # Quantize(., 0.01) = kg * 0.01 prints as kg / 100 up to 6 digits
+        for n in np.flatnonzero(np.abs(kg) >= 1e6).tolist():
+            shown_chg[n] = as_shown(kg[n] * 0.01)
+        dchg[rows] = shown_chg
         return noisy, dist, dchg
 
     def _point_dirs(self, face: np.ndarray, players: np.ndarray, d: np.ndarray) -> np.ndarray:

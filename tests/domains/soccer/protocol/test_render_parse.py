@@ -157,7 +157,10 @@ def test_sensations_round_trip_through_text(state, seed):
     vision.gaussian[2] = True
     sees = vision.observe(list(range(N_PLAYERS)))
     for i, see in enumerate(sees):
-        assert parse(render(see)) == see
+        back = parse(render(see))
+        for a, b in zip(see["objects"], back["objects"], strict=True):
+            assert a == b, (i, render({"type": "see", "time": 0, "objects": [a]}))
+        assert back == see
         body = sense_body(ServerParams(), state, i)
         assert parse(render(body)) == body
     for side in (0, 1, -1):
