@@ -61,12 +61,7 @@ def arm_state(params: ServerParams, state: GameState) -> tuple[np.ndarray, np.nd
     The arm's age is ``state.arm_timer`` (``Arm::M_timer``: 0 at a pointto, aged at every
     step): pointing while ``< point_to_duration``, movable once ``>= point_to_ban``.
     """
-    timer = getattr(state, "arm_timer", None)
-    if timer is None:  # the state's first layout (absolute cycles); kept until the arm timer lands
-        pointing = state.arm_pointing & (state.time < state.arm_expires_at)
-        movable = np.maximum(0, state.arm_movable_at - state.time)
-        expires = np.where(pointing, state.arm_expires_at - state.time, 0)
-        return pointing, movable, expires
+    timer = state.arm_timer
     pointing = timer < params.point_to_duration
     movable = np.maximum(0, params.point_to_ban - timer)
     expires = np.where(pointing, params.point_to_duration - timer, 0)

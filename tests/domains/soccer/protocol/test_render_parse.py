@@ -143,10 +143,7 @@ def game_states(draw) -> GameState:
     s.yellow[6] = 1
     s.stamina[:] = draw(st.lists(st.floats(0, 8000), min_size=N_PLAYERS, max_size=N_PLAYERS))
     s.arm_target[:] = np.array(draw(st.lists(st.tuples(coords, coords), min_size=22, max_size=22)))
-    if hasattr(s, "arm_timer"):
-        s.arm_timer[7] = 2
-    else:
-        s.arm_pointing[7], s.arm_expires_at[7] = True, s.time + 10
+    s.arm_timer[7] = 2
     return s
 
 

@@ -92,10 +92,7 @@ def test_arm_target_relative_to_the_face():
     s.body_committed[ME] = math.radians(90.0)
     s.arm_target[ME] = (13.0, 9.0)  # (3, 4) away: 5 m at absolute 53.13 deg, relative -36.87
     s.counts[ME, C_POINTTO] = 1
-    if hasattr(s, "arm_timer"):
-        s.arm_timer[ME] = 3
-    else:
-        s.arm_pointing[ME], s.arm_movable_at[ME], s.arm_expires_at[ME] = True, 2, 17
+    s.arm_timer[ME] = 3
     arm = sense_body(PARAMS, s, ME)["arm"]
     # movable after point_to_ban 5 cycles, expires after point_to_duration 20: 3 cycles ago
     assert arm == {"movable": 2, "expires": 17, "dist": 5.0, "dir": -36, "count": 1}

@@ -33,10 +33,7 @@ def test_flags_cards_pointing_and_fixed_names():
     s.arm_target[r5] = (0.0, -10.0)  # straight "up": -90 degrees absolute
     s.foul_cycles[r5] = 1  # the pointing form never shows f
     s.body_committed[r5] = math.radians(45.0)
-    if hasattr(s, "arm_timer"):
-        s.arm_timer[r5] = 0
-    else:
-        s.arm_pointing[r5], s.arm_expires_at[r5] = True, 20
+    s.arm_timer[r5] = 0
     text = render(global_view(ServerParams(fixed_teamname_r="OPP"), s, side=LEFT))
     assert text == ('(see_global 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) 0 0 0 0)'
                     ' ((p "HELIOS_L" 2) 1 2 0 0 0 0 t y) ((p "HELIOS_L" 3) 3 4 0 0 0 0 f)'

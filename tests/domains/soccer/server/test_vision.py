@@ -305,10 +305,7 @@ def test_body_head_tackle_kick_and_point_direction():
     # r6 points at a spot straight ahead of it at 5 m... seen from 6.3 m the noise sigma is
     # (6.3 / 125.1)^4 (pi - 1.25 deg) + 1.25 deg, about 1.25 deg
     s.arm_target[r6] = (11.0, 2.0)
-    if hasattr(s, "arm_timer"):
-        s.arm_timer[r6] = 0
-    else:
-        s.arm_pointing[r6], s.arm_expires_at[r6] = True, s.time + 20
+    s.arm_timer[r6] = 0
     points = [[o for o in see_of(s, seed=k)["objects"] if o["name"] == "p"][1]["point"] for k in range(50)]
     # the arm points along x (absolute 0 deg); relative to my face (10 deg): -10 deg
     assert all(-16 <= p <= -4 for p in points) and abs(np.mean(points) + 10) < 1.0
