@@ -108,7 +108,7 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int]) -> 
             ty = float(s.arm_target[i, 1] - s.pos[i, 1])
             c, sn = math.cos(-(body + neck)), math.sin(-(body + neck))
             rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
-            arm_dist = as_shown(round(math.hypot(rx, ry) * 10.0) * 0.1)
+            arm_dist = as_shown(round(math.sqrt(rx * rx + ry * ry) * 10.0) * 0.1)
             arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
         target = attention_l[i]
         flags = flags_l[i]
