@@ -1,4 +1,4 @@
-"""Vision: the ``see`` a player gets and the ``see_global`` of the online coach.
+"""Vision: the ``see`` each player gets.
 
 What the server computes (``visualsenderplayer.cpp``, spec §3 "Vision"), here
 vectorised with numpy over every viewer due this cycle and all 78 objects
@@ -28,39 +28,10 @@ vectorised with numpy over every viewer due this cycle and all 78 objects
 * **lines**: one when the viewer is inside the pitch, up to two outside, in
   the order ``l l, l r, l t, l b``.
 
-Structured see (what :meth:`Vision.see` returns and
-:mod:`domains.soccer.protocol.render` prints; every number is the value the
-text shows, so ``parse(render(x)) == x``)::
-
-    {"type": "see", "time": T, "objects": [OBJ, ...]}
-
-in the server's order (landmarks in landmark order, ball, players L1..11
-R1..11 without the viewer, lines).  ``OBJ`` is one of
-
-* flag, goal, ball, line or behind object (``"f c t"``, ``"g r"``, ``"b"``,
-  ``"l r"``, ``"F"``, ``"G"``, ``"B"``, ``"P"``)::
-
-    {"name": "f c t", "dist": 24.5, "dir": -35, "dist_chg": 0.0 | None, "dir_chg": 0.0 | None}
-
-* a player (``(p "TEAM" UNUM[ goalie])``, ``(p "TEAM")``, ``(p)``)::
-
-    {"name": "p", "team": "HELIOS_L" | None, "unum": 4 | None, "goalie": False,
-     "dist": 11.0, "dir": 29, "dist_chg": 0.0 | None, "dir_chg": -0.0 | None,
-     "body": 54 | None, "head": 105 | None, "point": 12 | None, "action": "t" | "k" | None}
-
-``dist`` is a float (``None`` only in low quality, which synch see never
-uses), ``dir``/``body``/``head``/``point`` ints, the changes floats.
-
-Structured see_global / look (the online coach)::
-
-    {"type": "see_global" | "look", "time": T, "objects": [
-        {"name": "g r", "x": 52.5, "y": 0.0}, {"name": "g l", ...},
-        {"name": "b", "x": .., "y": .., "vx": .., "vy": ..},
-        {"name": "p", "team": "HELIOS_L", "unum": 1, "goalie": True, "x": .., "y": ..,
-         "vx": .., "vy": .., "body": -24, "neck": 0, "point": int | None,
-         "action": "t" | "k" | "f" | None, "card": "y" | "r" | None}, ...]}
-
-(positions and velocities rounded to the 6 significant digits the text shows).
+The result is structured data (layout in :mod:`domains.soccer.protocol.parse`, the
+reference for agent authors) whose numbers are the values the text shows, so
+``parse(render(see)) == see``; :mod:`domains.soccer.protocol.render` prints it.
+The online coach's view is :mod:`~domains.soccer.server.global_view`.
 """
 
 from __future__ import annotations
