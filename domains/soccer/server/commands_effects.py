@@ -84,11 +84,11 @@ def tackle_fail_probability(params: ServerParams, x: float, y: float, exponent: 
     return (abs(x) / dist) ** exponent + (abs(y) / params.tackle_width) ** exponent
 
 
-def catch_success_probability(params: ServerParams, stretch: float, x: float, y: float) -> float:
+def catch_success_probability(params: ServerParams, stretch: float, x: float, y: float) -> float | None:
     """Probability that a catch succeeds with the ball at (x, y) in the catch frame.
 
     The frame points along ``body + catch dir``.  Outside the rectangle
-    ``[0, l_max] x [-w/2, w/2]`` it is 0 (a catch fault without a draw);
+    ``[0, l_max] x [-w/2, w/2]`` it is None (a catch fault without a draw);
     inside ``[0, l_min] x [-w/2, w/2]`` it is ``catch_probability``; in
     between it falls linearly from there to 0 at ``l_max``, where
     ``l_max/min = catchable_area_l ± catchable_area_l*(stretch-1)``.
@@ -97,7 +97,7 @@ def catch_success_probability(params: ServerParams, stretch: float, x: float, y:
     delta = length * (stretch - 1.0)
     l_max, l_min = length + delta, length - delta
     if not (0.0 <= x <= l_max and -half_w <= y <= half_w):
-        return 0.0
+        return None
     prob = params.catch_probability
     if x <= l_min:
         return prob
@@ -271,7 +271,6 @@ class CommandEffects:
         (1 - 0.5*|ball angle|/pi)`` along ``dir + body`` plus noise; a failure
         sets TACKLE_FAULT (with TACKLE when the draw failed).
         """
-
         s, p = self.state, self.params
         s.leg_set[i] = True
         s.tackle_cycles[i] = p.tackle_cycles
@@ -310,7 +309,7 @@ class CommandEffects:
         ball_speed = math.hypot(s.vel[BALL, 0], s.vel[BALL, 1])
         speed_rate = 0.5 + 0.5 * (ball_speed / (p.ball_speed_max * p.ball_decay))
         kick_rand = s.ptype[i, T_KICK_RAND] * self.kick_rand_factor[i]
-        max_rand = kick_rand * p.tackle_rand_factor * 1.0 * (pos_rate + speed_rate)
+        max_rand = kick_rand * p.tackle_rand_factor * (pos_rate + speed_rate)  # power_rate 1 (v12+)
         r = self._uniform(0.0, max_rand)
         th = self._uniform(-math.pi, math.pi)
         ax, ay = ax + r * math.cos(th), ay + r * math.sin(th)
@@ -359,9 +358,7 @@ class CommandEffects:
         rx, ry = s.pos[BALL, 0] - s.pos[i, 0], s.pos[BALL, 1] - s.pos[i, 1]
         x, y = _rotate(rx, ry, -catch_angle)
         prob = catch_success_probability(p, s.ptype[i, T_CATCH_STRETCH], x, y)
-        length, half_w = p.catchable_area_l, p.catchable_area_w * 0.5
-        l_max = length + length * (s.ptype[i, T_CATCH_STRETCH] - 1.0)
-        if not (0.0 <= x <= l_max and -half_w <= y <= half_w):
+        if prob is None:
             s.flags[i] |= CATCH_FAULT
             return False
         caught = bool(self.rng.random() < prob)

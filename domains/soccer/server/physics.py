@@ -488,14 +488,19 @@ class Physics(CommandEffects):
         t = s.ptype
         st_max = p.stamina_max
         stamina = s.stamina
-        # "if r > min: r -= dec; if r < min: r = min" is max(min, r - dec) in every case
-        np.copyto(s.recovery, np.maximum(p.recover_min, s.recovery - p.recover_dec),
-                  where=on & (stamina <= p.recover_dec_thr * st_max))
-        np.copyto(s.effort, np.maximum(t[:, T_EFFORT_MIN], s.effort - p.effort_dec),
-                  where=on & (stamina <= p.effort_dec_thr * st_max))
+        # (most cycles nobody is tired or below effort_max: test before computing)
+        low = on & (stamina <= p.recover_dec_thr * st_max)
+        if low.any():
+            # "if r > min: r -= dec; if r < min: r = min" is max(min, r - dec) in every case
+            np.copyto(s.recovery, np.maximum(p.recover_min, s.recovery - p.recover_dec), where=low)
+        low = on & (stamina <= p.effort_dec_thr * st_max)
+        if low.any():
+            np.copyto(s.effort, np.maximum(t[:, T_EFFORT_MIN], s.effort - p.effort_dec), where=low)
         e_max = t[:, T_EFFORT_MAX]
-        np.copyto(s.effort, np.minimum(e_max, s.effort + p.effort_inc),
-                  where=on & (stamina >= p.effort_inc_thr * st_max) & (s.effort < e_max))
+        rise = s.effort < e_max
+        if rise.any():
+            np.copyto(s.effort, np.minimum(e_max, s.effort + p.effort_inc),
+                      where=rise & on & (stamina >= p.effort_inc_thr * st_max))
         # inc <= 8000 - stamina and <= capacity, so neither needs clamping afterwards
         inc = np.minimum(s.recovery * t[:, T_STAMINA_INC_MAX], st_max - stamina)
         if p.stamina_capacity >= 0.0:
@@ -526,9 +531,11 @@ class Physics(CommandEffects):
         """``Player::resetState`` after the display: keep stand/goalie/discard/cards, and the
         kick, tackle and foul bits while those actions still freeze the player."""
         s = self.state
-        keep = np.full(N_PLAYERS, _KEEP_FLAGS, dtype=np.int64)
-        keep[s.kick_cycles > 0] |= KICK | KICK_FAULT
-        keep[s.tackle_cycles > 0] |= TACKLE | TACKLE_FAULT
-        keep[s.foul_cycles > 0] |= FOUL_CHARGED
+        keep: np.ndarray | int = _KEEP_FLAGS
+        for cycles, bits in ((s.kick_cycles, KICK | KICK_FAULT), (s.tackle_cycles, TACKLE | TACKLE_FAULT),
+                             (s.foul_cycles, FOUL_CHARGED)):
+            frozen = cycles > 0
+            if frozen.any():
+                keep = keep | np.where(frozen, bits, 0)
         s.flags &= keep
 

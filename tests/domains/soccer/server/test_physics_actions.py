@@ -276,11 +276,12 @@ def test_catch_probability_regions() -> None:
     assert catch_success_probability(p, 1.3, 0.8, 0.5) == 1.0
     assert catch_success_probability(p, 1.3, 1.2, 0.0) == pytest.approx(0.5)
     assert catch_success_probability(p, 1.3, 1.47, 0.0) == pytest.approx(0.125)
-    assert catch_success_probability(p, 1.3, 1.57, 0.0) == 0.0
-    assert catch_success_probability(p, 1.3, 1.0, 0.51) == 0.0
-    assert catch_success_probability(p, 1.3, -0.01, 0.0) == 0.0
+    assert catch_success_probability(p, 1.3, 1.57, 0.0) is None
+    assert catch_success_probability(p, 1.3, 1.0, 0.51) is None
+    assert catch_success_probability(p, 1.3, -0.01, 0.0) is None
     assert catch_success_probability(p, 1.0, 1.2, 0.0) == 1.0
     assert catch_success_probability(p.changed(catch_probability=0.8), 1.0, 1.0, 0.0) == 0.8
+    assert catch_success_probability(p.changed(catch_probability=0.0), 1.0, 1.0, 0.0) == 0.0
 
 
 def catch_setup(ball: tuple[float, float], mode: str = "play_on", **kw):

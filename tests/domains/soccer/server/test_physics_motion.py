@@ -190,3 +190,28 @@ def test_a_long_scrimmage_stays_physical() -> None:
     gaps = np.hypot(*(s.pos[:22, None, :] - s.pos[None, :22, :]).transpose(2, 0, 1))
     gaps[np.diag_indices(22)] = np.inf
     assert gaps.min() > 0.5  # the chasers crowd the ball but do not sit inside each other
+
+
+def test_wind_pushes_by_speed_times_wind_over_weight() -> None:
+    # Weather: wind vector polar(wind_force, wind_dir); per object speed * (w + U(±wind_rand)) /
+    # (weight * 10000); a tiny wind_rand switches it on without visible randomness
+    ph, s, _ = make(wind_force=100.0, wind_dir=90.0, wind_rand=1e-9)
+    s.pos[BALL] = (0.0, 0.0)
+    s.vel[BALL] = (1.0, 0.0)
+    s.pos[0] = (0.0, 10.0)
+    s.vel[0] = (0.5, 0.0)
+    ph.inc_movable_objects()
+    assert s.pos[BALL] == pytest.approx((1.0, 100.0 / (0.2 * 10000)), abs=1e-8)
+    assert s.pos[0] == pytest.approx((0.5, 10.0 + 0.5 * 100.0 / (60.0 * 10000)), abs=1e-8)
+
+
+def test_slowness_on_top_slows_players_in_the_top_half() -> None:
+    ph, s, _ = make(players=(0, 11), slowness_on_top_for_left_team=0.5)
+    s.pos[0], s.pos[11] = (0.0, -10.0), (0.0, -20.0)
+    ph.dash(0, 100.0)
+    ph.dash(11, 100.0)
+    ph.apply_legs()
+    assert s.acc[0, 0] == pytest.approx(0.6 / 0.5)  # the dash is divided by the factor ...
+    assert s.acc[11, 0] == pytest.approx(0.6)  # (the right team's factor is 1)
+    ph.inc_movable_objects()
+    assert s.pos[0, 0] == pytest.approx(0.5)  # ... and max accel 1.0, max speed 1.05 multiplied
