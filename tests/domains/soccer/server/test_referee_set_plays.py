@@ -236,3 +236,20 @@ def test_monitor_foul_call_gives_a_free_kick_at_the_spot_on_the_pitch():
     assert g.said() == ["foul_l", "free_kick_r"]
     assert g.state.play_mode == PM.free_kick_r
     assert g.state.pos[BALL].tolist() == [10.0, 34.0]
+
+
+def test_proper_goal_kicks_retake_when_the_ball_stops_in_the_area_then_free_kick():
+    # max_goal_kicks counts the goal kicks awarded in a row: the award and one retake here
+    g = Game(proper_goal_kicks=True, max_goal_kicks=2)
+    s = g.state
+    g.ref.award_goal_kick(1, np.array([-53.0, 5.0]))
+    for attempt in range(2):
+        s.pos[lp(1)] = (-47.5, 9.16)
+        g.kick(lp(1), (0.0, 0.0), at_player=False)   # kicked, but it stays in the area
+        g.said()
+        g.step()
+        if attempt == 0:
+            assert s.play_mode == PM.goal_kick_l and g.said() == ["goal_kick_l"]
+    # then the opponents get a free kick, outside the area
+    assert s.play_mode == PM.free_kick_r and g.said() == ["free_kick_r"]
+    assert s.pos[BALL].tolist() == [-36.0 + EPS, 20.16 + EPS]

@@ -211,3 +211,31 @@ def test_referee_off_trainer_mode_changes_nothing_but_change_mode_works():
     assert g.state.play_mode == PM.free_kick_r and g.said() == ["free_kick_r"]
     g.kick(rp(5), (1.0, 0.0))
     assert g.state.play_mode == PM.free_kick_r
+
+
+def test_golden_goal_in_extra_time_ends_the_game_at_the_goal():
+    g = Game(golden_goal=True)
+    g.ref.time_ref.half_time_count = 2
+    g.state.time = 6100
+    g.play_on()
+    shoot(g, rp(9), (-50.0, 0.0), (-1.0, 0.0))
+    assert g.state.play_mode == PM.time_over
+    assert g.said() == ["goal_r_1", "time_over"]
+
+
+def test_goalie_carrying_the_held_ball_into_his_own_goal_concedes_it():
+    # TouchRef (before CatchRef) counts a held ball crossing the line into the holder's goal
+    g = Game()
+    s = g.state
+    g.play_on()
+    s.pos[lp(1)] = (-51.5, 0.0)
+    g.put_ball(-51.1, 0.0)
+    g.step()
+    g.kick(rp(9), (-0.1, 0.0), at_player=False)
+    g.catch(lp(1))
+    assert s.play_mode == PM.free_kick_l and s.ball_catcher == lp(1)
+    s.body_committed[lp(1)] = np.pi
+    s.pos[lp(1)] = (-52.6, 0.0)   # the held ball is now at x = -52.985, inside the goal
+    g.said()
+    g.step()
+    assert s.play_mode == PM.goal_r and g.said() == ["goal_r_1"]
