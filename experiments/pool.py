@@ -28,6 +28,7 @@ from experiments.execute import execute, failure
 
 START_METHOD = "spawn"  # a clean interpreter per worker: no state inherited from the parent
 READY = b"\x00ready"  # a worker's first message; a result is JSON, so never equal to it
+STARTUP_S = 120.0  # how long a new worker may take to start, on top of a run's timeout
 
 
 class PoolError(RuntimeError):
@@ -134,10 +135,14 @@ class LocalPool:
                     self._retire(worker, kill=True)
                     yield failure(key, f"worker process died (exit code {code}) during the run",
                                   wall_s=elapsed)
-                elif self.timeout_s is not None and elapsed > self.timeout_s:
+                elif self.timeout_s is not None and elapsed > self._limit(worker):
                     self._retire(worker, kill=True)
-                    yield failure(key, f"timed out: still running after {self.timeout_s:g} s "
-                                  "(the study's timeout_s)", wall_s=elapsed)
+                    if worker.ready:
+                        error = (f"timed out: still running after {self.timeout_s:g} s "
+                                 "(the study's timeout_s)")
+                    else:
+                        error = f"timed out: the worker process did not start in {elapsed:.0f} s"
+                    yield failure(key, error, wall_s=elapsed)
                 else:
                     continue
                 if queue and len(self._pool) < self.workers:
@@ -170,11 +175,18 @@ class LocalPool:
             "the mpades command or a notebook, not from `python -` on standard input)"
         )
 
+    def _limit(self, worker: _Worker) -> float:
+        """How long ``worker``'s run may take: ``timeout_s`` once the worker is ready;
+        before that (it is still starting, a loaded machine may take seconds to
+        import) also the start-up allowance."""
+        assert self.timeout_s is not None
+        return self.timeout_s + (0.0 if worker.ready else STARTUP_S)
+
     def _wait_timeout(self, busy: list[_Worker]) -> float | None:
         if self.timeout_s is None:
             return None
         now = time.monotonic()
-        return max(0.0, min(w.started + self.timeout_s - now for w in busy)) + 0.01
+        return max(0.0, min(w.started + self._limit(w) - now for w in busy)) + 0.01
 
     def close(self) -> None:
         """Stop every worker: idle ones are asked to exit, busy ones are killed."""

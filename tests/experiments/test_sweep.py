@@ -141,6 +141,18 @@ def test_a_run_past_its_timeout_is_failed_and_the_others_finish(
     assert 1.5 <= hung["wall_s"] < 10
 
 
+def test_a_slow_worker_start_does_not_count_against_the_run_timeout(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from experiments import pool
+
+    from .slow_start import START_S, slow_worker_main
+
+    monkeypatch.setattr(pool, "_worker_main", slow_worker_main)  # the spawned target
+    plan = study_plan(SMALL, seeds=1, factors={}, timeout_s=START_S / 2)
+    outcome = run_sweep(plan, tmp_path / "r.sqlite", workers=1, progress=False)
+    assert (outcome.done, outcome.failed) == (1, 0)
+
+
 def test_a_run_without_a_declared_metric_is_failed(tmp_path: Path,
                                                    monkeypatch: pytest.MonkeyPatch) -> None:
     plan = study_plan(SMALL, seeds=1, factors={})
