@@ -249,15 +249,15 @@ def cmd_trace_verify(args: argparse.Namespace) -> int:
         info = verify_trace(args.path)
     except TraceError as exc:
         raise UserError(str(exc)) from None
-    if info.intact and info.footer is not None and info.footer.get("status") != "error":
+    problem = info.problem()
+    if problem is None:
         print(f"OK {info.events} events, digest {info.digest}")
-        return 0
-    if info.footer is None:
+    elif problem.startswith("incomplete"):
         print(f"INCOMPLETE {info.events} events, no footer (digest so far {info.digest})",
               file=sys.stderr)
-    elif info.footer.get("status") == "error" and info.sealed:
-        print(f"FAILED run {info.footer.get('error')}; {info.events} events recorded "
-              f"(digest so far {info.digest})", file=sys.stderr)
+    elif problem.startswith("failed"):
+        print(f"FAILED run {info.footer.get('error') if info.footer else ''}; {info.events} "
+              f"events recorded (digest {info.digest})", file=sys.stderr)
     else:
-        print(f"CORRUPT {(info.problem() or '').removeprefix('corrupt: ')}", file=sys.stderr)
-    return 1
+        print(f"CORRUPT {problem.removeprefix('corrupt: ')}", file=sys.stderr)
+    return 0 if problem is None else 1

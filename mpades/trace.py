@@ -106,16 +106,20 @@ class TraceInfo:
         )
 
     def problem(self) -> str | None:
-        """Why the trace is not intact, in a few words (``None`` if it is)."""
+        """Why the trace cannot be replayed, in a few words (``None`` if it can).
+
+        ``incomplete: ...`` (no footer), ``corrupt: ...`` (events, header or
+        footer changed) or ``failed: ...`` (an intact trace of a failed run).
+        """
         if self.footer is None:
             return f"incomplete: {self.events} events and no footer"
-        if self.footer.get("status") == "error":
-            return f"the run it records failed ({self.footer.get('error')})"
         if self.footer.get("digest") != self.digest or self.footer.get("events") != self.events:
             return (f"corrupt: the footer says {self.footer.get('events')!r} events with digest "
                     f"{self.footer.get('digest')!r}, found {self.events} with {self.digest}")
         if not self.sealed:
             return "corrupt: the header or footer was changed after the run (seal mismatch)"
+        if self.footer.get("status") == "error":
+            return f"failed: the run it records failed ({self.footer.get('error')})"
         return None
 
 

@@ -299,6 +299,15 @@ def test_sigterm_writes_the_summary_and_the_trace_footer(tmp_path):
     info = verify_trace(out)
     assert info.footer is not None and info.footer["status"] == "error" and info.sealed
     assert info.footer["events"] == info.events and info.footer["digest"] == info.digest
+    check = subprocess.run([*MPADES, "trace", "verify", str(out)], cwd=ROOT, capture_output=True,
+                           text=True, timeout=120)
+    assert check.returncode == 1 and check.stderr.startswith("FAILED run Terminated")
+    lines = (out / TRACE_FILE).read_text().splitlines(keepends=True)
+    lines[5] = lines[5].replace(",", ", ", 1)  # the events of a failed run are checked too
+    (out / TRACE_FILE).write_text("".join(lines))
+    check = subprocess.run([*MPADES, "trace", "verify", str(out)], cwd=ROOT, capture_output=True,
+                           text=True, timeout=120)
+    assert check.returncode == 1 and check.stderr.startswith("CORRUPT"), check.stderr
 
 
 # ---- 12. verification covers the header and the footer ---------------------------------
