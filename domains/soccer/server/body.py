@@ -84,8 +84,14 @@ def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]
     return sense_bodies(params, state, [i])[0]
 
 
-def sense_bodies(params: ServerParams, state: GameState, players: list[int]) -> list[dict[str, Any]]:
-    """The ``sense_body`` of each of ``players`` now (one pass over the state's arrays)."""
+def sense_bodies(params: ServerParams, state: GameState, players: list[int],
+                 collisions: np.ndarray | None = None) -> list[dict[str, Any]]:
+    """The ``sense_body`` of each of ``players`` now (one pass over the state's arrays).
+
+    ``collisions`` (per player, state bits) replaces ``state.flags`` for the collision
+    report: the server keeps its collision flags until after ``sense_body``, while the
+    step's ``resetState`` clears the rcg state bits before it is sent.
+    """
     s = state
     t = s.time
     pointing, movable, expires = arm_state(params, s)
@@ -93,7 +99,8 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int]) -> 
     vel_l, counts_l = s.vel.tolist(), s.counts.tolist()
     stamina_l, effort_l, capacity_l = s.stamina.tolist(), s.effort.tolist(), s.capacity.tolist()
     quality_l, width_l = s.view_quality.tolist(), s.view_width.tolist()
-    attention_l, flags_l = s.attention.tolist(), s.flags.tolist()
+    attention_l = s.attention.tolist()
+    flags_l = (s.flags if collisions is None else collisions).tolist()
     tackle_l, foul_l = s.tackle_cycles.tolist(), s.foul_cycles.tolist()
     red_l, yellow_l = s.red.tolist(), s.yellow.tolist()
     fdist_l, fdir_l = s.focus_dist.tolist(), s.focus_dir.tolist()

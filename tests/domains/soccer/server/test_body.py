@@ -7,7 +7,7 @@ import math
 from domains.soccer.params import ServerParams
 from domains.soccer.protocol.parse import parse
 from domains.soccer.protocol.render import render
-from domains.soccer.server.body import sense_body
+from domains.soccer.server.body import sense_bodies, sense_body
 from domains.soccer.server.state import (
     BALL_COLLIDE,
     C_ATTENTIONTO,
@@ -84,6 +84,15 @@ def test_view_focus_tackle_collision_foul_and_focus_point():
     assert text.endswith("(focus_point 12.5 -20))")
     s.red[ME] = True
     assert "(card red)" in render(sense_body(PARAMS, s, ME))
+
+
+def test_collisions_kept_from_before_the_state_reset():
+    s = fresh()
+    kept = s.flags.copy()
+    kept[ME] |= BALL_COLLIDE
+    assert "(collision none)" in render(sense_body(PARAMS, s, ME))
+    body = sense_bodies(PARAMS, s, [ME], collisions=kept)[0]
+    assert "(collision (ball))" in render(body)
 
 
 def test_arm_target_relative_to_the_face():

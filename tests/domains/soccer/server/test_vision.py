@@ -311,6 +311,20 @@ def test_body_head_tackle_kick_and_point_direction():
     assert all(-16 <= p <= -4 for p in points) and abs(np.mean(points) + 10) < 1.0
 
 
+def test_gaussian_see_distances_are_normal_around_the_true_distance():
+    s = make_state(l11=(0.0, 0.0))
+    s.pos[BALL] = (20.0, 0.0)
+    vision = Vision(ServerParams(), s, np.random.default_rng(11))
+    vision.gaussian_see(ME)
+    dists = np.array([by_name(vision.observe([ME])[0])["b"]["dist"] for _ in range(2000)])
+    # sd = d * dist_noise_rate + f * focus_dist_noise_rate = 20 * 0.0125 + 20 * 0.0125 = 0.5
+    assert abs(dists.mean() - 20.0) < 0.05  # 4.5 standard errors (0.5 / sqrt(2000) = 0.011)
+    assert abs(dists.std() - 0.5) < 0.04
+    assert len(set(dists.tolist())) > 1000  # not rounded to 0.1
+    flag = by_name(vision.observe([ME])[0])["f c"]  # standing on it: 0 m, shown as max(0, N(0, 0))
+    assert flag["dist"] == 0.0
+
+
 # ---- speed ------------------------------------------------------------------------------------------------
 
 
