@@ -86,7 +86,7 @@ def test_physics_step(benchmark):
             ph._leg_rate[:], ph._leg_unit[:] = rate, unit
             _step(ph)
 
-    benchmark.pedantic(run, rounds=5, iterations=1, warmup_rounds=1)
+    benchmark.pedantic(run, rounds=10, iterations=1, warmup_rounds=1)
     us = benchmark.stats.stats.median / CYCLES * 1e6
     benchmark.extra_info["us_per_step"] = round(us, 1)
     benchmark.extra_info["budget_us"] = BUDGET_US
@@ -104,7 +104,7 @@ def test_physics_cycle_with_commands(benchmark):
             _commands(ph, s)
             _step(ph)
 
-    benchmark.pedantic(run, rounds=5, iterations=1, warmup_rounds=1)
+    benchmark.pedantic(run, rounds=10, iterations=1, warmup_rounds=1)
     us = benchmark.stats.stats.median / CYCLES * 1e6
     benchmark.extra_info["us_per_cycle"] = round(us, 1)
     op = _numpy_op_us()
