@@ -46,6 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     b.add_argument("--periods", type=int, default=25, help="sensing periods to run")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=cmd_bench_parallel)
+    _register_bench_plugins(bsub)
 
     p = sub.add_parser("profile", help="think-time profile of a finished run")
     p.add_argument("run_dir", help="a run's output directory (or its summary.json)")
@@ -158,6 +159,17 @@ def cmd_domains(args: argparse.Namespace) -> int:
         info = r.get("summary") or f"BROKEN: {r.get('error')}"
         print(f"{r['name']:<16} {r['target']:<40} {info}")
     return 0
+
+
+def _register_bench_plugins(bsub: argparse._SubParsersAction) -> None:
+    """Benchmarks contributed by installed packages (entry-point group ``mpades.benches``)."""
+    from mpades.plugins import bench_entry_points
+
+    for name, ep in bench_entry_points().items():
+        try:
+            ep.load()(bsub)
+        except Exception as exc:  # a broken plugin must not take the kernel's benches down
+            print(f"mpades: warning: bench plugin {name!r} failed to load: {exc}", file=sys.stderr)
 
 
 def cmd_bench_kernel(args: argparse.Namespace) -> int:

@@ -10,6 +10,8 @@ Two groups are read:
   :meth:`argparse.ArgumentParser.add_subparsers`).  The sub-command's parser
   must ``set_defaults(func=handler)``; ``handler(args) -> int`` returns the
   exit code.
+* ``mpades.benches`` -- like commands, but ``register(subparsers)`` adds a
+  benchmark under ``mpades bench`` (e.g. a domain's own workload).
 
 The kernel imports no domain: everything beyond its own commands and the
 benchmark world arrives through these groups.
@@ -23,6 +25,7 @@ from typing import Any
 
 DOMAIN_GROUP = "mpades.domains"
 COMMAND_GROUP = "mpades.commands"
+BENCH_GROUP = "mpades.benches"
 
 
 class PluginError(Exception):
@@ -41,6 +44,11 @@ def domain_entry_points() -> dict[str, EntryPoint]:
 def command_entry_points() -> dict[str, EntryPoint]:
     """Installed command plugins by name, in name order (not loaded)."""
     return _group(COMMAND_GROUP)
+
+
+def bench_entry_points() -> dict[str, EntryPoint]:
+    """Installed benchmark plugins by name, in name order (not loaded)."""
+    return _group(BENCH_GROUP)
 
 
 def load_object(target: str) -> Any:

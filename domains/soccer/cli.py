@@ -1,0 +1,173 @@
+"""``mpades soccer``: play matches and scripted scenarios on the soccer world.
+
+::
+
+    mpades soccer match --left TEAM --right TEAM [--coach NAME] --seed N --out DIR [--set K=V ...]
+    mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from mpades.cli import UserError
+
+END_TIME_LIMIT = 10**7  # ticks; a game ends by itself at time_over long before
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``mpades soccer`` and its actions to ``sub``."""
+    p = sub.add_parser("soccer", help="robot soccer after rcssserver 19: matches and scenarios")
+    ssub = p.add_subparsers(dest="soccer_cmd", metavar="ACTION", parser_class=type(p))
+    ssub.required = True
+
+    m = ssub.add_parser("match", help="play a game and print the score and statistics")
+    m.add_argument("--left", required=True, help="left team (statues, chasers, or module:function)")
+    m.add_argument("--right", required=True, help="right team")
+    m.add_argument("--coach", action="append", default=[], metavar="NAME",
+                   help="online coach for the left team (NAME), or SIDE=NAME (l=NAME, r=NAME)")
+    m.add_argument("--seed", type=int, default=0)
+    m.add_argument("--out", required=True, help="folder for the .rcg, .rcl, summary.json")
+    m.add_argument("--set", action="append", default=[], metavar="K=V",
+                   help="a server or player parameter, e.g. --set ball_decay=0.94")
+    m.add_argument("--protocol", choices=("text", "data"), default="data",
+                   help="what in-process players are sent: the server's text or structured data")
+    m.add_argument("--trace", action="store_true", help="also write the mpades trace")
+    m.add_argument("--json", action="store_true", help="print the summary as JSON")
+    m.set_defaults(func=cmd_match)
+
+    s = ssub.add_parser("script", help="run a scripted scenario (JSON lines) and write its .rcg")
+    s.add_argument("script", help="the scenario: one JSON object per line")
+    s.add_argument("--out", required=True)
+    s.add_argument("--cycles", type=int, help="steps to run (default: the last cycle + 1)")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--set", action="append", default=[], metavar="K=V")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_script)
+
+
+def _world_params(assignments: list[str], out: Path, name: str) -> dict[str, Any]:
+    from domains.soccer.params import ParamError, parse_assignments
+
+    try:
+        params = parse_assignments(assignments)
+    except ParamError as exc:
+        raise UserError(str(exc)) from None
+    params.setdefault("rcg", str(out / f"{name}.rcg"))
+    params.setdefault("rcl", str(out / f"{name}.rcl"))
+    return params
+
+
+def _run(config: dict[str, Any], out: Path) -> dict[str, Any]:
+    from mpades.config import ConfigError, parse_config
+    from mpades.runner import run
+
+    try:
+        cfg = parse_config(config, "soccer")
+        out.mkdir(parents=True, exist_ok=True)
+        return run(cfg, out, source="soccer")
+    except ConfigError as exc:
+        raise UserError(str(exc)) from None
+
+
+def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str] | None = None,
+                 world: dict[str, Any] | None = None, protocol: str = "data",
+                 trace: bool = False) -> dict[str, Any]:
+    """The run config (as a mapping) of a match between two teams."""
+    from domains.soccer.teams import coach_agent, team_agents
+
+    name_l, name_r = left.rpartition(":")[2], right.rpartition(":")[2]
+    if name_l == name_r:
+        name_l, name_r = f"{name_l}_l", f"{name_r}_r"
+    agents = team_agents(left, "l", name_l, protocol=protocol)
+    agents += team_agents(right, "r", name_r, protocol=protocol)
+    for side, coach in (coaches or {}).items():
+        agents.append(coach_agent(coach, side, name_l if side == "l" else name_r))
+    return {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
+            "world": dict(world or {}), "agents": agents}
+
+
+def _coaches(specs: list[str]) -> dict[str, str]:
+    out = {}
+    for spec in specs:
+        side, eq, name = spec.partition("=")
+        if not eq:
+            side, name = "l", spec
+        if side not in ("l", "r") or not name:
+            raise UserError(f"--coach {spec!r}: expected NAME, l=NAME or r=NAME")
+        out[side] = name
+    return out
+
+
+def cmd_match(args: argparse.Namespace) -> int:
+    from domains.soccer.teams import TeamError
+
+    out = Path(args.out)
+    world = _world_params(args.set, out, "match")
+    try:
+        config = match_config(args.left, args.right, seed=args.seed, coaches=_coaches(args.coach),
+                              world=world, protocol=args.protocol, trace=args.trace)
+    except TeamError as exc:
+        raise UserError(str(exc)) from None
+    summary = _run(config, out)
+    if args.json:
+        print(json.dumps(summary["metrics"], indent=2))
+        return 0
+    print_match(summary, out)
+    return 0
+
+
+def print_match(summary: dict[str, Any], out: Path) -> None:
+    """The score line and the statistics table of a finished match."""
+    m = summary["metrics"]
+    print(f"{m['team_l']} {m['score_l']} - {m['score_r']} {m['team_r']}   "
+          f"({m['cycles']} cycles, {summary['wall_s']:.1f} s wall, digest {summary['digest'][:12]})")
+    rows = [
+        ("possession", f"{100 * m['possession_l']:.0f}%", f"{100 * m['possession_r']:.0f}%"),
+        ("shots", m["shots_l"], m["shots_r"]),
+        ("passes", m["passes_l"], m["passes_r"]),
+        ("intercepted", m["intercepted_l"], m["intercepted_r"]),
+        ("set plays", m["set_plays_l"], m["set_plays_r"]),
+        ("  kick-ins", m["kick_in_l"], m["kick_in_r"]),
+        ("  corners", m["corner_kick_l"], m["corner_kick_r"]),
+        ("  goal kicks", m["goal_kick_l"], m["goal_kick_r"]),
+        ("  free kicks", m["free_kick_l"], m["free_kick_r"]),
+        ("offsides", m["offsides_l"], m["offsides_r"]),
+        ("fouls", m["fouls_l"], m["fouls_r"]),
+        ("yellow / red", f"{m['yellow_cards_l']} / {m['red_cards_l']}",
+         f"{m['yellow_cards_r']} / {m['red_cards_r']}"),
+    ]
+    width = max(len(str(m["team_l"])), 8)
+    print(f"{'':14} {m['team_l']:>{width}} {m['team_r']:>{width}}")
+    for label, a, b in rows:
+        print(f"{label:14} {a!s:>{width}} {b!s:>{width}}")
+    print(f"commands {m['commands']} ({m['command_errors']} refused)   logs: "
+          f"{', '.join(sorted(p.name for p in out.glob('*.rc[gl]')))}")
+
+
+def cmd_script(args: argparse.Namespace) -> int:
+    from domains.soccer.script import ScriptError, load_script
+
+    out = Path(args.out)
+    try:
+        script = load_script(args.script)
+    except ScriptError as exc:
+        raise UserError(str(exc)) from None
+    world = _world_params(args.set, out, Path(args.script).stem)
+    world["script"] = str(Path(args.script).resolve())
+    cycles = args.cycles if args.cycles is not None else (script[-1].cycle + 1 if script else 1)
+    if cycles < 1:
+        raise UserError(f"--cycles must be >= 1, got {cycles}")
+    config = {"domain": "soccer", "seed": args.seed, "world": world, "agents": [],
+              "end_time": cycles * 10}
+    summary = _run(config, out)
+    m = summary["metrics"]
+    if args.json:
+        print(json.dumps(m, indent=2))
+        return 0
+    print(f"{Path(args.script).name}: {m['steps']} steps, play mode {m['play_mode']}, score "
+          f"{m['score_l']}-{m['score_r']} -> {out}")
+    return 0

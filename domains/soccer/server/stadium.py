@@ -1,0 +1,551 @@
+"""The stadium: one soccer game, independent of how clients reach it.
+
+:class:`Stadium` owns the game state and the server's modules (physics,
+referee, vision, hearing, logs) and does what rcssserver's ``Stadium`` does:
+it connects players and coaches, takes their command strings as they arrive,
+runs one simulation step (``Stadium::step`` of ``rcssserver19.md`` §3), and
+produces what each client is sent after the step.  The mpades world
+(:mod:`domains.soccer.server.world`) drives it on the kernel's clock; the UDP
+gateway can drive it from sockets.
+
+What a client is sent is a list of messages, each either the server's text
+(``protocol="text"``) or the same content as structured data
+(``protocol="data"``, see :mod:`domains.soccer.protocol.parse`).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from time import perf_counter
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from domains.soccer.clang.channel import ChannelLimits, CoachChannel
+from domains.soccer.params import PlayerParams, ServerParams
+from domains.soccer.protocol import commands as cmd
+from domains.soccer.protocol import init_msgs, render
+from domains.soccer.protocol.commands import CommandError
+from domains.soccer.rcg import RcgWriter
+from domains.soccer.rcl import RclWriter
+from domains.soccer.server import hetero
+from domains.soccer.server.audio import Audio
+from domains.soccer.server.body import sense_body
+from domains.soccer.server.field import PLAYMODE_BY_NAME, STOPPAGE_MODES, PlayMode
+from domains.soccer.server.physics import Physics
+from domains.soccer.server.referee import Referee
+from domains.soccer.server.stats import GameStats
+from domains.soccer.server.state import (
+    BALL,
+    C_MOVE,
+    GOALIE,
+    LEFT,
+    N_TEAM,
+    RIGHT,
+    STAND,
+    GameState,
+    player_index,
+    side_char,
+)
+from domains.soccer.server.vision import Vision
+
+TEAM_NAME_CHARS = frozenset("+-_abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789")
+
+
+class ConnectError(ValueError):
+    """A client the server refuses; ``reply`` is the server's ``(error ...)`` text."""
+
+    def __init__(self, reply: str) -> None:
+        super().__init__(reply)
+        self.reply = reply
+
+
+@dataclass
+class Client:
+    """A connected player or coach: who it is and what it is waiting to be sent."""
+
+    kind: str  # "player" | "coach"
+    side: int
+    index: int  # player index, or -1 for a coach
+    version: float
+    protocol: str = "text"
+    outbox: list[Any] = field(default_factory=list)
+    clang: tuple[int, int] | None = None
+    eye: bool = False  # online coach: see_global every cycle
+
+
+class Stadium:
+    """One game: state, rules, senses and logs.  See the module docstring."""
+
+    def __init__(
+        self,
+        params: ServerParams | None = None,
+        player_params: PlayerParams | None = None,
+        *,
+        rng: np.random.Generator | None = None,
+        rcg_path: str | None = None,
+        rcl_path: str | None = None,
+        channel_limits: ChannelLimits | None = None,
+    ) -> None:
+        self.params = params or ServerParams()
+        self.player_params = player_params or PlayerParams()
+        root = rng if rng is not None else np.random.default_rng(0)
+        # Independent streams: vision draws never change the game's physics.
+        type_rng, physics_rng, referee_rng, vision_rng, audio_rng = root.spawn(5)
+        self.state = GameState()
+        self.types = hetero.generate_types(self.params, self.player_params, type_rng)
+        for i in range(22):
+            hetero.apply_type(self.state, i, self.types[0])
+        self.referee = Referee(self.params, self.state, referee_rng,
+                               recover=self._recover_all,
+                               on_first_kick_off=self._assign_types)
+        self.referee.enabled = not self.params.coach or self.params.coach_w_referee
+        self.physics = Physics(self.params, self.state, physics_rng, self.referee)
+        self.vision = Vision(self.params, self.state, vision_rng)
+        self.audio = Audio(self.params, self.state, audio_rng)
+        self.channels = {LEFT: CoachChannel(channel_limits or _limits(self.params)),
+                         RIGHT: CoachChannel(channel_limits or _limits(self.params))}
+        self.players: dict[int, Client] = {}
+        self.coaches: dict[int, Client] = {}
+        self.subs_done = {LEFT: 0, RIGHT: 0}
+        self.rcg = (RcgWriter(rcg_path, self.params, self.player_params, self.types)
+                    if rcg_path else None)
+        self.rcl = RclWriter(rcl_path) if rcl_path else None
+        self.stats: Counter[str] = Counter()
+        self.game_stats = GameStats(self.params.ball_decay, self.params.goal_width)
+        #: wall seconds spent per part (physics, referee, vision, messages, logs), for benchmarks
+        self.timing: dict[str, float] = dict.fromkeys(
+            ("physics", "referee", "vision", "messages", "logs"), 0.0)
+        self._kicked_off = False
+        self._last_mode = self.state.play_mode
+
+    # ---- connecting ---------------------------------------------------------------------
+
+    def _team_side(self, team: str) -> int:
+        if not team or len(team) > 15 or not set(team) <= TEAM_NAME_CHARS:
+            raise ConnectError("(error illegal_teamname)")
+        names = self.state.team_names
+        for side, k in ((LEFT, 0), (RIGHT, 1)):
+            if names[k] == team:
+                return side
+        for side, k in ((LEFT, 0), (RIGHT, 1)):
+            if names[k] is None:
+                names[k] = team
+                return side
+        raise ConnectError("(error no_more_team)")
+
+    def connect_player(self, team: str, *, goalie: bool = False, version: float = 19,
+                       protocol: str = "text", unum: int | None = None) -> int:
+        """Connect a player as ``(init TEAM (version V)[ (goalie)])``; returns its index.
+
+        Unums follow the order of connection within the team, as on the server,
+        unless ``unum`` asks for one (as ``(reconnect TEAM UNUM)`` does).
+        """
+        side = self._team_side(team)
+        taken = [i for i in self.players if (i < N_TEAM) == (side == LEFT)]
+        if len(taken) >= N_TEAM or (goalie and any(self.state.goalie[i] for i in taken)):
+            raise ConnectError("(error no_more_player_or_goalie_or_illegal_client_version)")
+        if unum is None:
+            unum = next(u for u in range(1, N_TEAM + 1) if player_index(side, u) not in taken)
+        elif player_index(side, unum) in taken:
+            raise ConnectError("(error no_more_player_or_goalie_or_illegal_client_version)")
+        i = player_index(side, unum)
+        s = self.state
+        s.enabled[i] = True
+        s.goalie[i] = goalie
+        s.flags[i] = STAND | (GOALIE if goalie else 0)
+        # Player::Player: x = -3 * unum * side, y = -37 until the player moves.
+        s.pos[i] = (-3.0 * unum * side, -37.0)
+        s.body[i] = s.body_committed[i] = 0.0 if side == LEFT else np.pi
+        client = Client("player", side, i, version, protocol)
+        self.players[i] = client
+        pm = s.play_mode.text
+        client.outbox.append(self._out(client, f"(init {side_char(side)} {unum} {pm})"))
+        for text in init_msgs.player_init_texts(self.params, self.player_params, self.types,
+                                                version):
+            client.outbox.append(self._out(client, text))
+        if version >= 18:
+            client.outbox.append(self._out(client, "(ok synch_see)"))
+        return i
+
+    def connect_coach(self, team: str, *, version: float = 19, protocol: str = "text") -> int:
+        """Connect the online coach of ``team`` (``(init TEAM (version V))`` on 6002)."""
+        side = self._team_side(team)
+        if side in self.coaches:
+            raise ConnectError("(error said_too_many_coaches)")
+        client = Client("coach", side, -1, version, protocol)
+        self.coaches[side] = client
+        client.outbox.append(self._out(client, f"(init {side_char(side)} ok)"))
+        for text in init_msgs.coach_init_texts(self.params, self.player_params, self.types,
+                                               version):
+            client.outbox.append(self._out(client, text))
+        return side
+
+    def _out(self, client: Client, text: str) -> Any:
+        return text if client.protocol == "text" else render.parse(text)
+
+    # ---- commands -------------------------------------------------------------------------
+
+    def _reply(self, client: Client, text: str) -> None:
+        client.outbox.append(self._out(client, text))
+
+    def _log(self, who: str, text: str) -> None:
+        if self.rcl is not None:
+            self.rcl.command(self.state.time, self.state.stoppage, who, text)
+
+    def player_command(self, i: int, text: str) -> None:
+        """A player's command string as it arrives (effects apply at once, dash at the step)."""
+        client = self.players[i]
+        s = self.state
+        team = s.team_names[0 if client.side == LEFT else 1]
+        self._log(f"{team}_{i % N_TEAM + 1}", text)
+        self.stats["commands"] += 1
+        try:
+            command = cmd.parse_player_command(text)
+        except CommandError as exc:
+            self.stats["command_errors"] += 1
+            self._reply(client, exc.reply)
+            return
+        if not s.enabled[i]:
+            return
+        self._dispatch(client, i, command)
+
+    def _dispatch(self, client: Client, i: int, c: Any) -> None:
+        s, ph = self.state, self.physics
+        if isinstance(c, cmd.DashLegs):
+            # The leg form bypasses the one-body-command rule (the server's quirk, spec §3).
+            for leg, value in ((0, c.left), (1, c.right)):
+                if value is not None and not s.leg_set[i, leg]:
+                    ph.dash_leg(i, leg, value[0], value[1])
+            return
+        if isinstance(c, (cmd.Dash, cmd.Turn, cmd.Kick, cmd.Catch, cmd.Move, cmd.Tackle)):
+            if s.command_done[i]:
+                return
+            s.command_done[i] = True
+            if isinstance(c, cmd.Dash):
+                ph.dash(i, c.power, c.dir)
+            elif isinstance(c, cmd.Turn):
+                ph.turn(i, c.moment)
+            elif isinstance(c, cmd.Kick):
+                ph.kick(i, c.power, c.dir)
+            elif isinstance(c, cmd.Catch):
+                ph.catch(i, c.dir)
+            elif isinstance(c, cmd.Tackle):
+                ph.tackle(i, c.power, c.foul)
+            else:
+                self._move(client, i, c.x, c.y)
+            return
+        if isinstance(c, cmd.TurnNeck):
+            if not s.turn_neck_done[i]:
+                s.turn_neck_done[i] = True
+                ph.turn_neck(i, c.moment)
+        elif isinstance(c, cmd.Say):
+            self.audio.say(i, c.message)
+        elif isinstance(c, cmd.ChangeView):
+            self.vision.change_view(i, c.width, c.quality)
+        elif isinstance(c, cmd.ChangeFocus):
+            self.vision.change_focus(i, c.dist, c.dir)
+        elif isinstance(c, cmd.PointTo):
+            ph.pointto(i, c.dist, c.dir) if c.dist is not None else ph.pointto_off(i)
+        elif isinstance(c, cmd.AttentionTo):
+            self._attentionto(client, i, c)
+        elif isinstance(c, cmd.Ear):
+            self.audio.ear(i, c)
+        elif isinstance(c, cmd.Clang):
+            client.clang = (c.min_ver, c.max_ver)
+            self.audio.set_clang(i, c.min_ver, c.max_ver)
+            self._reply(client, f"(ok clang (ver {c.min_ver} {c.max_ver}))")
+        elif isinstance(c, cmd.Score):
+            our, opp = (0, 1) if client.side == LEFT else (1, 0)
+            self._reply(client, f"(score {s.time} {s.score[our]} {s.score[opp]})")
+        elif isinstance(c, cmd.SynchSee):
+            self._reply(client, "(ok synch_see)")
+        elif isinstance(c, cmd.GaussianSee):
+            self.vision.gaussian_see(i)
+            self._reply(client, "(ok gaussian_see)")
+        elif isinstance(c, cmd.Compression):
+            self._reply(client, f"(ok compression {c.level})")
+        elif isinstance(c, cmd.Bye):
+            self.disconnect_player(i)
+        # (sense_body), (done), (long_kick) need nothing here: sense_body is sent every
+        # cycle, (done) is for synch mode over the network, long_kick is disabled.
+
+    def _attentionto(self, client: Client, i: int, c: Any) -> None:
+        s = self.state
+        if c.side is None:
+            s.attention[i] = -1
+            s.counts[i, 10] += 1
+            return
+        side = client.side if c.side == "our" else -client.side if c.side == "opp" else (
+            LEFT if c.side == "l" else RIGHT if c.side == "r" else None)
+        if side is None:
+            names = s.team_names
+            side = LEFT if c.side == names[0] else RIGHT if c.side == names[1] else None
+        if side is None or not 1 <= c.unum <= N_TEAM:
+            self._reply(client, "(error illegal_command_form)")
+            return
+        target = player_index(side, c.unum)
+        if target == i or not s.enabled[target]:
+            return
+        s.attention[i] = target
+        s.counts[i, 10] += 1
+
+    def _move(self, client: Client, i: int, x: float, y: float) -> None:
+        """``(move X Y)``: only before kick-off, after a goal, or for the goalie holding the ball."""
+        s = self.state
+        pm = s.play_mode
+        side = client.side
+        if pm in (PlayMode.before_kick_off, PlayMode.goal_l, PlayMode.goal_r):
+            self.physics.move_to(i, x * side, y * side)
+            s.counts[i, C_MOVE] += 1
+            if x > 0:
+                self._reply(client, "(warning moving_to_opponent_field)")
+            return
+        holding = s.ball_catcher == i
+        own_free_kick = pm == (PlayMode.free_kick_l if side == LEFT else PlayMode.free_kick_r)
+        if holding and own_free_kick:
+            if s.goalie_moves[i] >= self.params.goalie_max_moves:
+                self._reply(client, "(error too_many_moves)")
+                return
+            s.goalie_moves[i] += 1
+            self.physics.move_to(i, x * side, y * side)
+            s.counts[i, C_MOVE] += 1
+        # otherwise the server ignores the move
+
+    def disconnect_player(self, i: int) -> None:
+        """``(bye)`` or a lost agent: the player leaves the field, as on the server."""
+        s = self.state
+        s.enabled[i] = False
+        s.flags[i] = 0
+        s.pos[i] = (-3.0 * (i % N_TEAM + 1) * (1 if i < N_TEAM else -1), -37.0)
+        s.vel[i] = 0.0
+
+    def coach_command(self, side: int, text: str) -> None:
+        """An online coach's command string as it arrives."""
+        client = self.coaches[side]
+        s = self.state
+        team = s.team_names[0 if side == LEFT else 1]
+        self._log(f"{team}_Coach", text)
+        try:
+            c = cmd.parse_coach_command(text)
+        except CommandError as exc:
+            self._reply(client, exc.reply)
+            return
+        if isinstance(c, cmd.CoachSay):
+            verdict = self.channels[side].submit(s.time, s.play_mode.text, c.message)
+            if verdict.accepted:
+                self._reply(client, "(ok say)")
+                self.stats[f"coach_said_{side_char(side)}"] += 1
+            else:
+                self._reply(client, f"(error {verdict.reason})")
+        elif isinstance(c, cmd.Eye):
+            client.eye = c.on
+            self._reply(client, f"(ok eye {'on' if c.on else 'off'})")
+        elif isinstance(c, cmd.Look):
+            self._reply(client, render.render(self.vision.look(s.time)))
+        elif isinstance(c, cmd.CoachChangePlayerType):
+            self._change_player_type(client, side, c.unum, c.type_id)
+        elif isinstance(c, cmd.TeamNames):
+            self._reply(client, self._team_names_text())
+        elif isinstance(c, cmd.CheckBall):
+            self._reply(client, f"(ok check_ball {s.time} {self._ball_position_word()})")
+        elif isinstance(c, cmd.Compression):
+            self._reply(client, f"(ok compression {c.level})")
+        # (done), (bye), (team_graphic ...) need nothing here
+
+    def _team_names_text(self) -> str:
+        names = self.state.team_names
+        parts = [f"(team {c} {n})" for c, n in (("l", names[0]), ("r", names[1])) if n]
+        return "(ok team_names " + " ".join(parts) + ")"
+
+    def _ball_position_word(self) -> str:
+        x, y = self.state.pos[BALL]
+        half_l, half_w = 52.5, 34.0
+        if abs(x) > half_l and abs(y) < self.params.goal_width / 2:
+            return "goal_l" if x < 0 else "goal_r"
+        if abs(x) > half_l or abs(y) > half_w:
+            return "out_of_field"
+        return "in_field"
+
+    def _change_player_type(self, client: Client, side: int, unum: int, type_id: int) -> None:
+        s = self.state
+        if s.play_mode == PlayMode.play_on:
+            self._reply(client, "(error cannot_change_player_type_during_playon)")
+            return
+        if not 0 <= type_id < len(self.types):
+            self._reply(client, "(error out_of_range_player_type)")
+            return
+        i = player_index(side, unum)
+        if not s.enabled[i]:
+            self._reply(client, "(error no_such_player)")
+            return
+        if self._kicked_off and self.subs_done[side] >= self.player_params.subs_max:
+            self._reply(client, "(error no_more_substitute)")
+            return
+        same_type = [j for j in self.players if (j < N_TEAM) == (side == LEFT) and j != i
+                     and s.type_id[j] == type_id]
+        if type_id != 0 and len(same_type) >= self.player_params.pt_max:
+            self._reply(client, "(error max_of_that_type_on_field)")
+            return
+        hetero.apply_type(s, i, self.types[type_id])
+        self.physics.recover_all(i)
+        if self._kicked_off:
+            self.subs_done[side] += 1
+        self._reply(client, f"(ok change_player_type {unum} {type_id})")
+        for j, other in self.players.items():
+            if other.side == side:
+                self._reply(other, f"(change_player_type {unum} {type_id})")
+            else:
+                self._reply(other, f"(change_player_type {unum})")
+
+    # ---- referee callbacks ------------------------------------------------------------------
+
+    def _recover_all(self) -> None:
+        self.physics.recover_all_players()
+
+    def _assign_types(self) -> None:
+        self._kicked_off = True
+        changes = hetero.first_kick_off_assignment(self.state, self.types,
+                                                   [i for i in self.players])
+        for i, type_id in changes:
+            self.physics.recover_all(i)
+            side = LEFT if i < N_TEAM else RIGHT
+            unum = i % N_TEAM + 1
+            for j, other in self.players.items():
+                text = (f"(change_player_type {unum} {type_id})" if other.side == side
+                        else f"(change_player_type {unum})")
+                self._reply(other, text)
+
+    # ---- trainer --------------------------------------------------------------------------------
+
+    def change_mode(self, mode: PlayMode | str) -> None:
+        """Change the play mode as the trainer's ``(change_mode PM)`` does."""
+        pm = PLAYMODE_BY_NAME[mode] if isinstance(mode, str) else mode
+        self.referee.change_mode(pm)
+
+    def start(self) -> None:
+        """Kick off (the trainer's ``(start)``, or auto mode)."""
+        if self.state.play_mode == PlayMode.before_kick_off:
+            self.referee.kick_off(LEFT)
+
+    # ---- the step -------------------------------------------------------------------------------
+
+    def step(self) -> None:
+        """One simulation step, in the order of ``Stadium::step()`` (spec §3)."""
+        s, ph, ref = self.state, self.physics, self.referee
+        timing = self.timing
+        t0 = perf_counter()
+        ph.apply_legs()
+        ph.reset_command_flags()
+        pm = s.play_mode
+        analyse = True
+        if pm == PlayMode.before_kick_off:
+            ph.turn_movable_objects()
+            s.stoppage += 1
+        elif pm in STOPPAGE_MODES:
+            s.ball_catcher = -1
+            ph.inc_movable_objects()
+            s.stoppage += 1
+        elif pm != PlayMode.time_over:
+            ph.inc_movable_objects()
+            s.time += 1
+            s.stoppage = 0
+        else:
+            s.stoppage += 1
+            analyse = False
+        t1 = perf_counter()
+        if analyse:
+            ref.analyse()
+            if pm in STOPPAGE_MODES and s.play_mode != pm:
+                s.time += 1
+                s.stoppage = 0
+        t2 = perf_counter()
+        ph.update_stamina()
+        self.audio.update_capacity()
+        t3 = perf_counter()
+        if self.rcg is not None:
+            self.rcg.write_cycle(s)
+        t4 = perf_counter()
+        self.game_stats.observe(s)
+        ph.reset_state_flags()
+        self._deliver_coach_messages()
+        t5 = perf_counter()
+        timing["physics"] += (t1 - t0) + (t3 - t2)
+        timing["referee"] += t2 - t1
+        timing["logs"] += t4 - t3
+        timing["messages"] += t5 - t4
+
+    def _deliver_coach_messages(self) -> None:
+        s = self.state
+        for side, channel in self.channels.items():
+            for delivery in channel.step(s.time, s.play_mode.text):
+                self.audio.coach_message(side, delivery.text)
+
+    # ---- what clients are sent ------------------------------------------------------------------
+
+    def _drain_referee(self) -> list[str]:
+        said, self.state.referee_said = self.state.referee_said, []
+        for msg in said:
+            if self.rcl is not None:
+                self.rcl.referee(self.state.time, self.state.stoppage, msg)
+        return said
+
+    def sensations(self) -> dict[tuple[str, int], list[Any]]:
+        """After a step: the messages each client is sent, keyed ``("player", i)`` / ``("coach", side)``."""
+        s = self.state
+        referee = self._drain_referee()
+        out: dict[tuple[str, int], list[Any]] = {}
+        for i, client in self.players.items():
+            msgs = client.outbox
+            client.outbox = []
+            data = []
+            for msg in referee:
+                data.append({"type": "hear", "time": s.time, "sender": "referee", "message": msg})
+            data.extend(self.audio.deliver(i))
+            if s.enabled[i]:
+                data.append(sense_body(self.params, self.state, self.vision, i))
+                see = self.vision.see(i)
+                if see is not None:
+                    data.append(see)
+            if client.protocol == "text":
+                msgs.extend(render.render(d) for d in data)
+            else:
+                msgs.extend(data)
+            out[("player", i)] = msgs
+        for side, client in self.coaches.items():
+            msgs = client.outbox
+            client.outbox = []
+            data = [{"type": "hear", "time": s.time, "sender": "referee", "message": m}
+                    for m in referee]
+            if client.eye:
+                data.append(self.vision.see_global(s.time))
+            msgs.extend(render.render(d) for d in data) if client.protocol == "text" else (
+                msgs.extend(data))
+            out[("coach", side)] = msgs
+        return out
+
+    def close(self) -> None:
+        """Write the logs' tails and close them."""
+        if self.rcg is not None:
+            self.rcg.close(self.state)
+            self.rcg = None
+        if self.rcl is not None:
+            self.rcl.close()
+            self.rcl = None
+
+
+def _limits(params: ServerParams) -> ChannelLimits:
+    """The coach channel's limits from the server parameters of the same names."""
+    return ChannelLimits(
+        window=params.clang_win_size,
+        per_window={"define": params.clang_define_win, "rule": params.clang_rule_win,
+                    "delete": params.clang_del_win, "info": params.clang_info_win,
+                    "advice": params.clang_advice_win, "meta": params.clang_meta_win},
+        delay=params.clang_mess_delay,
+        per_cycle=params.clang_mess_per_cycle,
+        freeform_wait=params.freeform_wait_period,
+        freeform_send=params.freeform_send_period,
+        freeform_per_game=params.say_coach_cnt_max,
+        freeform_max_length=params.say_coach_msg_size,
+    )

@@ -1,0 +1,113 @@
+"""The trainer (offline coach): set up situations for tests and studies.
+
+:class:`Trainer` offers the reference trainer's commands as a Python API
+(``move_ball``, ``move_player``, ``change_mode``, ``recover``, ``start``,
+``check_ball``, ``look``) and :meth:`Trainer.execute` takes the same
+commands in the server's trainer syntax (``"(move (ball) 0 0)"``,
+``"(move (player l 1) -10 0 0 0 0)"``, ``"(change_mode play_on)"``), where
+a side ``l``/``r`` may stand for the team name.  It returns the server's
+reply text.  Positions are the server's field coordinates (not mirrored).
+"""
+
+from __future__ import annotations
+
+import math
+
+from domains.soccer.protocol import commands as cmd
+from domains.soccer.protocol.commands import CommandError
+from domains.soccer.server.field import PLAYMODE_BY_NAME, PlayMode
+from domains.soccer.server.state import BALL, LEFT, RIGHT, player_index
+
+
+class Trainer:
+    """Move the ball and players, change the play mode, recover players."""
+
+    def __init__(self, stadium) -> None:  # noqa: ANN001 - a Stadium (avoids an import cycle)
+        self.stadium = stadium
+
+    @property
+    def state(self):  # noqa: ANN201
+        return self.stadium.state
+
+    def _side(self, team: str) -> int:
+        names = self.state.team_names
+        if team in ("l", names[0]):
+            return LEFT
+        if team in ("r", names[1]):
+            return RIGHT
+        raise ValueError(f"no team {team!r} (teams: {names[0]}, {names[1]})")
+
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put the ball at (x, y) with velocity (vx, vy); a held ball is released."""
+        s = self.state
+        s.pos[BALL] = (x, y)
+        s.vel[BALL] = (vx, vy)
+        s.acc[BALL] = 0.0
+        s.ball_catcher = -1
+        self.stadium.referee.ball_moved_by_trainer()
+
+    def move_player(self, team: str, unum: int, x: float, y: float, body_deg: float | None = None,
+                    vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put a player at (x, y), facing ``body_deg`` (degrees) if given, with velocity."""
+        s = self.state
+        i = player_index(self._side(team), unum)
+        if not s.enabled[i]:
+            raise ValueError(f"player {team} {unum} is not on the field")
+        s.pos[i] = (x, y)
+        s.vel[i] = (vx, vy)
+        s.acc[i] = 0.0
+        if body_deg is not None:
+            angle = math.remainder(math.radians(body_deg), 2 * math.pi)
+            s.body[i] = s.body_committed[i] = angle
+
+    def change_mode(self, mode: str | PlayMode) -> None:
+        """Set the play mode as ``(change_mode PM)`` does."""
+        self.stadium.change_mode(mode)
+
+    def recover(self) -> None:
+        """Restore every player's stamina, effort, recovery and capacity."""
+        self.stadium.physics.recover_all_players()
+
+    def start(self) -> None:
+        """Kick off, as ``(start)`` does."""
+        self.stadium.start()
+
+    def check_ball(self) -> str:
+        return self.stadium._ball_position_word()
+
+    def execute(self, text: str) -> str:
+        """Run one trainer command in the server's syntax; return the server's reply."""
+        try:
+            c = cmd.parse_trainer_command(text)
+        except CommandError as exc:
+            return exc.reply
+        s = self.state
+        try:
+            if isinstance(c, cmd.TrainerMoveBall):
+                self.move_ball(c.x, c.y, c.vx or 0.0, c.vy or 0.0)
+                return "(ok move)"
+            if isinstance(c, cmd.TrainerMovePlayer):
+                self.move_player(c.team, c.unum, c.x, c.y, c.dir, c.vx or 0.0, c.vy or 0.0)
+                return "(ok move)"
+            if isinstance(c, cmd.ChangeMode):
+                if c.mode not in PLAYMODE_BY_NAME:
+                    return "(error illegal_mode)"
+                self.change_mode(c.mode)
+                return "(ok change_mode)"
+            if isinstance(c, cmd.Recover):
+                self.recover()
+                return "(ok recover)"
+            if isinstance(c, cmd.Start):
+                self.start()
+                return "(ok start)"
+            if isinstance(c, cmd.CheckBall):
+                return f"(ok check_ball {s.time} {self.check_ball()})"
+            if isinstance(c, cmd.TeamNames):
+                return self.stadium._team_names_text()
+            if isinstance(c, cmd.Look):
+                from domains.soccer.protocol import render
+
+                return render.render(self.stadium.vision.look(s.time))
+        except ValueError:
+            return "(error illegal_object_form)"
+        return "(ok)"
