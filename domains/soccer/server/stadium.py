@@ -43,7 +43,9 @@ from domains.soccer.server.state import (
     LEFT,
     N_TEAM,
     RIGHT,
+    SIDES,
     STAND,
+    UNUMS,
     GameState,
     player_index,
     side_char,
@@ -109,6 +111,7 @@ class Stadium:
         self.players: dict[int, Client] = {}
         self.coaches: dict[int, Client] = {}
         self.subs_done = {LEFT: 0, RIGHT: 0}
+        self.substituted: set[int] = set()
         self.rcg = (RcgWriter(rcg_path, self.params, self.player_params, self.types)
                     if rcg_path else None)
         self.rcl = RclWriter(rcl_path) if rcl_path else None
@@ -157,16 +160,15 @@ class Stadium:
         s.flags[i] = STAND | (GOALIE if goalie else 0)
         # Player::Player: x = -3 * unum * side, y = -37 until the player moves.
         s.pos[i] = (-3.0 * unum * side, -37.0)
-        s.body[i] = s.body_committed[i] = 0.0 if side == LEFT else np.pi
+        # Appendix B: the committed angle starts at pi for the right side, the body at 0.
+        s.body[i] = 0.0
+        s.body_committed[i] = 0.0 if side == LEFT else np.pi
         client = Client("player", side, i, version, protocol)
         self.players[i] = client
-        pm = s.play_mode.text
-        client.outbox.append(self._out(client, f"(init {side_char(side)} {unum} {pm})"))
-        for text in init_msgs.player_init_texts(self.params, self.player_params, self.types,
-                                                version):
+        for text in init_msgs.player_init_sequence(
+                side_char(side), unum, s.play_mode, version, self.params, self.player_params,
+                self.types, self._changed_players(side)):
             client.outbox.append(self._out(client, text))
-        if version >= 18:
-            client.outbox.append(self._out(client, "(ok synch_see)"))
         return i
 
     def connect_coach(self, team: str, *, version: float = 19, protocol: str = "text") -> int:
@@ -176,11 +178,17 @@ class Stadium:
             raise ConnectError("(error said_too_many_coaches)")
         client = Client("coach", side, -1, version, protocol)
         self.coaches[side] = client
-        client.outbox.append(self._out(client, f"(init {side_char(side)} ok)"))
-        for text in init_msgs.coach_init_texts(self.params, self.player_params, self.types,
-                                               version):
+        for text in init_msgs.coach_init_sequence(side_char(side), version, self.params,
+                                                  self.player_params, self.types,
+                                                  self._changed_players(side)):
             client.outbox.append(self._out(client, text))
         return side
+
+    def _changed_players(self, side: int) -> list[str]:
+        s = self.state
+        return init_msgs.changed_players_msgs(
+            side, SIDES.tolist(), UNUMS.tolist(),
+            [int(t) if s.enabled[j] else 0 for j, t in enumerate(s.type_id)])
 
     def _out(self, client: Client, text: str) -> Any:
         return text if client.protocol == "text" else render.parse(text)
@@ -389,6 +397,7 @@ class Stadium:
             self._reply(client, "(error max_of_that_type_on_field)")
             return
         hetero.apply_type(s, i, self.types[type_id])
+        self.substituted.add(i)
         self.physics.recover_all(i)
         if self._kicked_off:
             self.subs_done[side] += 1
@@ -406,8 +415,8 @@ class Stadium:
 
     def _assign_types(self) -> None:
         self._kicked_off = True
-        changes = hetero.first_kick_off_assignment(self.state, self.types,
-                                                   [i for i in self.players])
+        changes = hetero.first_kick_off_assignment(self.state, self.types, self.player_params,
+                                                   self.params, self.substituted)
         for i, type_id in changes:
             self.physics.recover_all(i)
             side = LEFT if i < N_TEAM else RIGHT
