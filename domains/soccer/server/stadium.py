@@ -16,8 +16,8 @@ What a client is sent is a list of messages, each either the server's text
 from __future__ import annotations
 
 from collections import Counter
-from time import perf_counter
 from dataclasses import dataclass, field
+from time import perf_counter
 from typing import Any
 
 import numpy as np
@@ -35,7 +35,6 @@ from domains.soccer.server.body import sense_body
 from domains.soccer.server.field import PLAYMODE_BY_NAME, STOPPAGE_MODES, PlayMode
 from domains.soccer.server.physics import Physics
 from domains.soccer.server.referee import Referee
-from domains.soccer.server.stats import GameStats
 from domains.soccer.server.state import (
     BALL,
     C_MOVE,
@@ -50,6 +49,7 @@ from domains.soccer.server.state import (
     player_index,
     side_char,
 )
+from domains.soccer.server.stats import GameStats
 from domains.soccer.server.vision import Vision
 
 TEAM_NAME_CHARS = frozenset("+-_abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789")
@@ -402,7 +402,7 @@ class Stadium:
         if self._kicked_off:
             self.subs_done[side] += 1
         self._reply(client, f"(ok change_player_type {unum} {type_id})")
-        for j, other in self.players.items():
+        for other in self.players.values():
             if other.side == side:
                 self._reply(other, f"(change_player_type {unum} {type_id})")
             else:
@@ -421,7 +421,7 @@ class Stadium:
             self.physics.recover_all(i)
             side = LEFT if i < N_TEAM else RIGHT
             unum = i % N_TEAM + 1
-            for j, other in self.players.items():
+            for other in self.players.values():
                 text = (f"(change_player_type {unum} {type_id})" if other.side == side
                         else f"(change_player_type {unum})")
                 self._reply(other, text)
