@@ -49,15 +49,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.set_defaults(func=cmd_script)
 
 
-def _world_params(assignments: list[str], out: Path, name: str) -> dict[str, Any]:
+def _world_params(assignments: list[str], out: Path) -> dict[str, Any]:
     from domains.soccer.params import ParamError, parse_assignments
 
     try:
         params = parse_assignments(assignments)
     except ParamError as exc:
         raise UserError(str(exc)) from None
-    params.setdefault("rcg", str(out / f"{name}.rcg"))
-    params.setdefault("rcl", str(out / f"{name}.rcl"))
+    params.setdefault("log_dir", str(out))
     return params
 
 
@@ -106,7 +105,7 @@ def cmd_match(args: argparse.Namespace) -> int:
     from domains.soccer.teams import TeamError
 
     out = Path(args.out)
-    world = _world_params(args.set, out, "match")
+    world = _world_params(args.set, out)
     try:
         config = match_config(args.left, args.right, seed=args.seed, coaches=_coaches(args.coach),
                               world=world, protocol=args.protocol, trace=args.trace)
@@ -156,7 +155,7 @@ def cmd_script(args: argparse.Namespace) -> int:
         script = load_script(args.script)
     except ScriptError as exc:
         raise UserError(str(exc)) from None
-    world = _world_params(args.set, out, Path(args.script).stem)
+    world = _world_params(args.set, out)
     world["script"] = str(Path(args.script).resolve())
     cycles = args.cycles if args.cycles is not None else (script[-1].cycle + 1 if script else 1)
     if cycles < 1:

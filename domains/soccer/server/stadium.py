@@ -24,6 +24,7 @@ import numpy as np
 
 from domains.soccer.clang.channel import ChannelLimits, CoachChannel
 from domains.soccer.params import PlayerParams, ServerParams
+from domains.soccer.protocol import coach_commands as coach_cmd
 from domains.soccer.protocol import commands as cmd
 from domains.soccer.protocol import init_msgs, render
 from domains.soccer.protocol.commands import CommandError
@@ -37,7 +38,7 @@ from domains.soccer.server.physics import Physics
 from domains.soccer.server.referee import Referee
 from domains.soccer.server.state import (
     BALL,
-    C_MOVE,
+    C_ATTENTIONTO,
     GOALIE,
     LEFT,
     N_TEAM,
@@ -75,6 +76,8 @@ class Client:
     outbox: list[Any] = field(default_factory=list)
     clang: tuple[int, int] | None = None
     eye: bool = False  # online coach: see_global every cycle
+    #: a scenario's player: its commands come from the script, nobody reads what it is sent
+    silent: bool = False
 
 
 class Stadium:
@@ -86,8 +89,7 @@ class Stadium:
         player_params: PlayerParams | None = None,
         *,
         rng: np.random.Generator | None = None,
-        rcg_path: str | None = None,
-        rcl_path: str | None = None,
+        log_dir: str | None = None,
         channel_limits: ChannelLimits | None = None,
     ) -> None:
         self.params = params or ServerParams()
@@ -112,9 +114,13 @@ class Stadium:
         self.coaches: dict[int, Client] = {}
         self.subs_done = {LEFT: 0, RIGHT: 0}
         self.substituted: set[int] = set()
-        self.rcg = (RcgWriter(rcg_path, self.params, self.player_params, self.types)
-                    if rcg_path else None)
-        self.rcl = RclWriter(rcl_path) if rcl_path else None
+        # Logs as the server writes them (game_logging / text_logging), into log_dir only:
+        # a world without a log folder (tests, sweeps) writes no files.
+        p = self.params
+        self.rcg = (RcgWriter(log_dir, p, self.player_params, self.types)
+                    if log_dir is not None and p.game_logging else None)
+        self.rcl = RclWriter(log_dir, p) if log_dir is not None and p.text_logging else None
+        self.log_paths: list[str] = []
         self.stats: Counter[str] = Counter()
         self.game_stats = GameStats(self.params.ball_decay, self.params.goal_width)
         #: wall seconds spent per part (physics, referee, vision, messages, logs), for benchmarks
@@ -139,7 +145,8 @@ class Stadium:
         raise ConnectError("(error no_more_team)")
 
     def connect_player(self, team: str, *, goalie: bool = False, version: float = 19,
-                       protocol: str = "text", unum: int | None = None) -> int:
+                       protocol: str = "text", unum: int | None = None,
+                       silent: bool = False) -> int:
         """Connect a player as ``(init TEAM (version V)[ (goalie)])``; returns its index.
 
         Unums follow the order of connection within the team, as on the server,
@@ -163,7 +170,7 @@ class Stadium:
         # Appendix B: the committed angle starts at pi for the right side, the body at 0.
         s.body[i] = 0.0
         s.body_committed[i] = 0.0 if side == LEFT else np.pi
-        client = Client("player", side, i, version, protocol)
+        client = Client("player", side, i, version, protocol, silent=silent)
         self.players[i] = client
         for text in init_msgs.player_init_sequence(
                 side_char(side), unum, s.play_mode, version, self.params, self.player_params,
@@ -198,36 +205,36 @@ class Stadium:
     def _reply(self, client: Client, text: str) -> None:
         client.outbox.append(self._out(client, text))
 
-    def _log(self, who: str, text: str) -> None:
-        if self.rcl is not None:
-            self.rcl.command(self.state.time, self.state.stoppage, who, text)
 
     def player_command(self, i: int, text: str) -> None:
         """A player's command string as it arrives (effects apply at once, dash at the step)."""
         client = self.players[i]
         s = self.state
-        team = s.team_names[0 if client.side == LEFT else 1]
-        self._log(f"{team}_{i % N_TEAM + 1}", text)
+        if self.rcl is not None:
+            self.rcl.player(s, s.team_names[0 if client.side == LEFT else 1], i % N_TEAM + 1, text)
         self.stats["commands"] += 1
+        error = None
         try:
-            command = cmd.parse_player_command(text)
+            commands = cmd.parse_player(text)
         except CommandError as exc:
+            # The server has executed the complete commands before the error.
+            commands, error = exc.parsed, exc.reply
+        if s.enabled[i]:
+            for command in commands:
+                self._dispatch(client, i, command)
+        if error is not None:
             self.stats["command_errors"] += 1
-            self._reply(client, exc.reply)
-            return
-        if not s.enabled[i]:
-            return
-        self._dispatch(client, i, command)
+            self._reply(client, error)
 
     def _dispatch(self, client: Client, i: int, c: Any) -> None:
         s, ph = self.state, self.physics
         if isinstance(c, cmd.DashLegs):
             # The leg form bypasses the one-body-command rule (the server's quirk, spec §3).
             for leg, value in ((0, c.left), (1, c.right)):
-                if value is not None and not s.leg_set[i, leg]:
+                if value is not None:
                     ph.dash_leg(i, leg, value[0], value[1])
             return
-        if isinstance(c, (cmd.Dash, cmd.Turn, cmd.Kick, cmd.Catch, cmd.Move, cmd.Tackle)):
+        if isinstance(c, cmd.BODY_COMMANDS):
             if s.command_done[i]:
                 return
             s.command_done[i] = True
@@ -240,7 +247,7 @@ class Stadium:
             elif isinstance(c, cmd.Catch):
                 ph.catch(i, c.dir)
             elif isinstance(c, cmd.Tackle):
-                ph.tackle(i, c.power, c.foul)
+                ph.tackle(i, c.power, bool(c.foul))
             else:
                 self._move(client, i, c.x, c.y)
             return
@@ -255,7 +262,10 @@ class Stadium:
         elif isinstance(c, cmd.ChangeFocus):
             self.vision.change_focus(i, c.dist, c.dir)
         elif isinstance(c, cmd.PointTo):
-            ph.pointto(i, c.dist, c.dir) if c.dist is not None else ph.pointto_off(i)
+            if c.on:
+                ph.pointto(i, c.dist, c.dir)
+            else:
+                ph.pointto_off(i)
         elif isinstance(c, cmd.AttentionTo):
             self._attentionto(client, i, c)
         elif isinstance(c, cmd.Ear):
@@ -281,15 +291,11 @@ class Stadium:
 
     def _attentionto(self, client: Client, i: int, c: Any) -> None:
         s = self.state
-        if c.side is None:
+        if c.team is None:
             s.attention[i] = -1
-            s.counts[i, 10] += 1
+            s.counts[i, C_ATTENTIONTO] += 1
             return
-        side = client.side if c.side == "our" else -client.side if c.side == "opp" else (
-            LEFT if c.side == "l" else RIGHT if c.side == "r" else None)
-        if side is None:
-            names = s.team_names
-            side = LEFT if c.side == names[0] else RIGHT if c.side == names[1] else None
+        side = self._side_word(client.side, c.team)
         if side is None or not 1 <= c.unum <= N_TEAM:
             self._reply(client, "(error illegal_command_form)")
             return
@@ -297,7 +303,20 @@ class Stadium:
         if target == i or not s.enabled[target]:
             return
         s.attention[i] = target
-        s.counts[i, 10] += 1
+        s.counts[i, C_ATTENTIONTO] += 1
+
+    def _side_word(self, own: int, word: str) -> int | None:
+        """The side a player means by ``our``/``opp``/``l``/``r``/``left``/``right``/a team name."""
+        if word == "our":
+            return own
+        if word == "opp":
+            return -own
+        if word in ("l", "left"):
+            return LEFT
+        if word in ("r", "right"):
+            return RIGHT
+        names = self.state.team_names
+        return LEFT if word == names[0] else RIGHT if word == names[1] else None
 
     def _move(self, client: Client, i: int, x: float, y: float) -> None:
         """``(move X Y)``: only before kick-off, after a goal, or for the goalie holding the ball."""
@@ -306,7 +325,6 @@ class Stadium:
         side = client.side
         if pm in (PlayMode.before_kick_off, PlayMode.goal_l, PlayMode.goal_r):
             self.physics.move_to(i, x * side, y * side)
-            s.counts[i, C_MOVE] += 1
             if x > 0:
                 self._reply(client, "(warning moving_to_opponent_field)")
             return
@@ -318,7 +336,6 @@ class Stadium:
                 return
             s.goalie_moves[i] += 1
             self.physics.move_to(i, x * side, y * side)
-            s.counts[i, C_MOVE] += 1
         # otherwise the server ignores the move
 
     def disconnect_player(self, i: int) -> None:
@@ -333,30 +350,33 @@ class Stadium:
         """An online coach's command string as it arrives."""
         client = self.coaches[side]
         s = self.state
-        team = s.team_names[0 if side == LEFT else 1]
-        self._log(f"{team}_Coach", text)
+        if self.rcl is not None:
+            self.rcl.online_coach(s, s.team_names[0 if side == LEFT else 1], text)
         try:
-            c = cmd.parse_coach_command(text)
+            c = coach_cmd.parse_online_coach(text)
         except CommandError as exc:
             self._reply(client, exc.reply)
             return
-        if isinstance(c, cmd.CoachSay):
-            verdict = self.channels[side].submit(s.time, s.play_mode.text, c.message)
+        if isinstance(c, coach_cmd.CoachSay):
+            verdict = self.channels[side].submit(s.time, s.play_mode.text, c.payload)
             if verdict.accepted:
                 self._reply(client, "(ok say)")
                 self.stats[f"coach_said_{side_char(side)}"] += 1
             else:
                 self._reply(client, f"(error {verdict.reason})")
-        elif isinstance(c, cmd.Eye):
+        elif isinstance(c, coach_cmd.Eye):
             client.eye = c.on
             self._reply(client, f"(ok eye {'on' if c.on else 'off'})")
-        elif isinstance(c, cmd.Look):
-            self._reply(client, render.render(self.vision.look(s.time)))
-        elif isinstance(c, cmd.CoachChangePlayerType):
-            self._change_player_type(client, side, c.unum, c.type_id)
-        elif isinstance(c, cmd.TeamNames):
+        elif isinstance(c, coach_cmd.Look):
+            self._reply(client, render.render(self.vision.look(s.time, side)))
+        elif isinstance(c, coach_cmd.ChangePlayerType):
+            if c.goalie:
+                self._reply(client, "(warning cannot_change_goalie)")
+            else:
+                self._change_player_type(client, side, c.unum, c.type_id)
+        elif isinstance(c, coach_cmd.TeamNames):
             self._reply(client, self._team_names_text())
-        elif isinstance(c, cmd.CheckBall):
+        elif isinstance(c, coach_cmd.CheckBall):
             self._reply(client, f"(ok check_ball {s.time} {self._ball_position_word()})")
         elif isinstance(c, cmd.Compression):
             self._reply(client, f"(ok compression {c.level})")
@@ -495,26 +515,35 @@ class Stadium:
 
     def _drain_referee(self) -> list[str]:
         said, self.state.referee_said = self.state.referee_said, []
-        for msg in said:
-            if self.rcl is not None:
-                self.rcl.referee(self.state.time, self.state.stoppage, msg)
+        if self.rcl is not None:
+            for msg in said:
+                self.rcl.referee(self.state, msg)
         return said
 
     def sensations(self) -> dict[tuple[str, int], list[Any]]:
-        """After a step: the messages each client is sent, keyed ``("player", i)`` / ``("coach", side)``."""
+        """After a step: what each client is sent, keyed ``("player", i)`` / ``("coach", side)``.
+
+        In order: replies to its commands, what it hears (referee first), then
+        for players ``sense_body`` and, when due, ``see``; for a coach with its
+        eye on, ``see_global``.  Each as text or data, as the client asked.
+        """
         s = self.state
-        referee = self._drain_referee()
+        t0 = perf_counter()
+        referee = [{"type": "hear", "time": int(s.time), "sender": "referee", "message": m}
+                   for m in self._drain_referee()]
         out: dict[tuple[str, int], list[Any]] = {}
+        vision_s = 0.0
         for i, client in self.players.items():
-            msgs = client.outbox
-            client.outbox = []
-            data = []
-            for msg in referee:
-                data.append({"type": "hear", "time": s.time, "sender": "referee", "message": msg})
+            msgs, client.outbox = client.outbox, []
+            if client.silent:
+                continue
+            data = list(referee)
             data.extend(self.audio.deliver(i))
             if s.enabled[i]:
-                data.append(sense_body(self.params, self.state, self.vision, i))
+                v0 = perf_counter()
+                data.append(sense_body(self.params, s, i))
                 see = self.vision.see(i)
+                vision_s += perf_counter() - v0
                 if see is not None:
                     data.append(see)
             if client.protocol == "text":
@@ -523,25 +552,30 @@ class Stadium:
                 msgs.extend(data)
             out[("player", i)] = msgs
         for side, client in self.coaches.items():
-            msgs = client.outbox
-            client.outbox = []
-            data = [{"type": "hear", "time": s.time, "sender": "referee", "message": m}
-                    for m in referee]
+            msgs, client.outbox = client.outbox, []
+            data = list(referee)
+            data.extend(self.audio.deliver_coach(side))
             if client.eye:
-                data.append(self.vision.see_global(s.time))
-            msgs.extend(render.render(d) for d in data) if client.protocol == "text" else (
-                msgs.extend(data))
+                v0 = perf_counter()
+                data.append(self.vision.see_global(s.time, side))
+                vision_s += perf_counter() - v0
+            if client.protocol == "text":
+                msgs.extend(render.render(d) for d in data)
+            else:
+                msgs.extend(data)
             out[("coach", side)] = msgs
+        self.timing["vision"] += vision_s
+        self.timing["messages"] += perf_counter() - t0 - vision_s
         return out
 
     def close(self) -> None:
         """Write the logs' tails and close them."""
-        if self.rcg is not None:
-            self.rcg.close(self.state)
-            self.rcg = None
-        if self.rcl is not None:
-            self.rcl.close()
-            self.rcl = None
+        for log in (self.rcg, self.rcl):
+            if log is not None:
+                path = log.close(self.state)
+                if path is not None:
+                    self.log_paths.append(str(path))
+        self.rcg = self.rcl = None
 
 
 def _limits(params: ServerParams) -> ChannelLimits:

@@ -13,9 +13,10 @@ from __future__ import annotations
 
 import math
 
-from domains.soccer.protocol import commands as cmd
+from domains.soccer.protocol import coach_commands as cmd
+from domains.soccer.protocol import render
 from domains.soccer.protocol.commands import CommandError
-from domains.soccer.server.field import PLAYMODE_BY_NAME, PlayMode
+from domains.soccer.server.field import PlayMode
 from domains.soccer.server.state import BALL, LEFT, RIGHT, player_index
 
 
@@ -78,20 +79,20 @@ class Trainer:
     def execute(self, text: str) -> str:
         """Run one trainer command in the server's syntax; return the server's reply."""
         try:
-            c = cmd.parse_trainer_command(text)
+            c = cmd.parse_trainer(text)
         except CommandError as exc:
             return exc.reply
         s = self.state
         try:
-            if isinstance(c, cmd.TrainerMoveBall):
-                self.move_ball(c.x, c.y, c.vx or 0.0, c.vy or 0.0)
+            if isinstance(c, cmd.MoveBall):
+                vx, vy = c.vel or (0.0, 0.0)
+                self.move_ball(c.x, c.y, vx, vy)
                 return "(ok move)"
-            if isinstance(c, cmd.TrainerMovePlayer):
-                self.move_player(c.team, c.unum, c.x, c.y, c.dir, c.vx or 0.0, c.vy or 0.0)
+            if isinstance(c, cmd.MovePlayer):
+                vx, vy = c.vel or (0.0, 0.0)
+                self.move_player(c.team, c.unum, c.x, c.y, c.dir, vx, vy)
                 return "(ok move)"
             if isinstance(c, cmd.ChangeMode):
-                if c.mode not in PLAYMODE_BY_NAME:
-                    return "(error illegal_mode)"
                 self.change_mode(c.mode)
                 return "(ok change_mode)"
             if isinstance(c, cmd.Recover):
@@ -105,8 +106,6 @@ class Trainer:
             if isinstance(c, cmd.TeamNames):
                 return self.stadium._team_names_text()
             if isinstance(c, cmd.Look):
-                from domains.soccer.protocol import render
-
                 return render.render(self.stadium.vision.look(s.time))
         except ValueError:
             return "(error illegal_object_form)"

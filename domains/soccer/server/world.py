@@ -48,8 +48,11 @@ MAX_COMMAND_LENGTH = 8192  # the server's receive buffer
 
 
 class _Extras(BaseModel):
-    rcg: str | None = Field(default=None, description="write the game log (.rcg v6) to this path")
-    rcl: str | None = Field(default=None, description="write the command log (.rcl) to this path")
+    log_dir: str | None = Field(
+        default=None,
+        description="folder for the game log (.rcg v6) and the command log (.rcl), named as the "
+        "server names them (game_log_fixed, game_log_fixed_name, ...); none when unset",
+    )
     script: str | None = Field(
         default=None,
         description="a scenario file (JSON lines, see domains.soccer.script): its trainer and "
@@ -71,7 +74,7 @@ SoccerParams = create_model(
 )
 SoccerParams.__doc__ = (
     "The soccer world's parameters: every server_param and player_param under the server's "
-    "names and defaults, plus rcg, rcl and auto_kick_off."
+    "names and defaults, plus log_dir, script and auto_kick_off."
 )
 SoccerParams.model_config = ConfigDict(frozen=True, extra="forbid")
 
@@ -127,7 +130,7 @@ class SoccerWorld(WorldModel):
         self._ctx = ctx
         ex = self.extras
         self.stadium = st = Stadium(self.server_params, self.player_params, rng=ctx.rng,
-                                    rcg_path=ex["rcg"], rcl_path=ex["rcl"])
+                                    log_dir=ex["log_dir"])
         self.trainer = Trainer(st)
         self._script: list[Any] = []
         if ex["script"]:
@@ -138,7 +141,7 @@ class SoccerWorld(WorldModel):
             except ScriptError as exc:
                 raise ConfigError(f"world.script: {exc}") from None
             for team, unum in players_named(self._script):
-                self._scripted[(team, unum)] = st.connect_player(team, unum=unum)
+                self._scripted[(team, unum)] = st.connect_player(team, unum=unum, silent=True)
         for info in ctx.agents:
             role = info.role
             if role not in ROLES:
@@ -263,6 +266,7 @@ class SoccerWorld(WorldModel):
     def finish(self) -> None:
         if self.stadium is not None:
             self.stadium.close()
+            self._log_paths = list(self.stadium.log_paths)
 
     # ---- results ----------------------------------------------------------------------------
 
@@ -280,6 +284,7 @@ class SoccerWorld(WorldModel):
             team_r=s.team_names[1],
             commands=int(st.stats["commands"]),
             command_errors=int(st.stats["command_errors"]),
+            logs=[p.rpartition("/")[2] for p in getattr(self, "_log_paths", [])],
         )
         return out
 
