@@ -101,10 +101,14 @@ class Stadium:
         self.types = hetero.generate_types(self.params, self.player_params, type_rng)
         for i in range(22):
             hetero.apply_type(self.state, i, self.types[0])
-        self.referee = Referee(self.params, self.state, referee_rng,
-                               recover=self._recover_all,
-                               on_first_kick_off=self._assign_types)
-        self.referee.enabled = not self.params.coach or self.params.coach_w_referee
+        # Physics and referee call each other (touch hooks, recovery, collisions).
+        self.referee = Referee(
+            self.params, self.state, referee_rng,
+            enabled=not self.params.coach or self.params.coach_w_referee,
+            recover=lambda i: self.physics.recover_all(i),
+            on_first_kick_off=self._assign_types,
+            collisions=lambda: self.physics.collisions(),
+        )
         self.physics = Physics(self.params, self.state, physics_rng, self.referee)
         self.vision = Vision(self.params, self.state, vision_rng)
         self.audio = Audio(self.params, self.state, audio_rng)
@@ -269,7 +273,8 @@ class Stadium:
         elif isinstance(c, cmd.AttentionTo):
             self._attentionto(client, i, c)
         elif isinstance(c, cmd.Ear):
-            self.audio.ear(i, c)
+            side = None if c.team is None else self._side_word(client.side, c.team)
+            self.audio.ear(i, c.on, side, c.mode)
         elif isinstance(c, cmd.Clang):
             client.clang = (c.min_ver, c.max_ver)
             self.audio.set_clang(i, c.min_ver, c.max_ver)
@@ -430,9 +435,6 @@ class Stadium:
 
     # ---- referee callbacks ------------------------------------------------------------------
 
-    def _recover_all(self) -> None:
-        self.physics.recover_all_players()
-
     def _assign_types(self) -> None:
         self._kicked_off = True
         changes = hetero.first_kick_off_assignment(self.state, self.types, self.player_params,
@@ -456,7 +458,7 @@ class Stadium:
     def start(self) -> None:
         """Kick off (the trainer's ``(start)``, or auto mode)."""
         if self.state.play_mode == PlayMode.before_kick_off:
-            self.referee.kick_off(LEFT)
+            self.referee.kick_off()
 
     # ---- the step -------------------------------------------------------------------------------
 

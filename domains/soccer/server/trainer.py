@@ -45,7 +45,6 @@ class Trainer:
         s.vel[BALL] = (vx, vy)
         s.acc[BALL] = 0.0
         s.ball_catcher = -1
-        self.stadium.referee.ball_moved_by_trainer()
 
     def move_player(self, team: str, unum: int, x: float, y: float, body_deg: float | None = None,
                     vx: float = 0.0, vy: float = 0.0) -> None:
