@@ -28,6 +28,7 @@ from domains.soccer.protocol import coach_commands as coach_cmd
 from domains.soccer.protocol import commands as cmd
 from domains.soccer.protocol import init_msgs, render
 from domains.soccer.protocol.commands import CommandError
+from domains.soccer.protocol.parse import parse
 from domains.soccer.rcg import RcgWriter
 from domains.soccer.rcl import RclWriter
 from domains.soccer.server import hetero
@@ -202,7 +203,7 @@ class Stadium:
             [int(t) if s.enabled[j] else 0 for j, t in enumerate(s.type_id)])
 
     def _out(self, client: Client, text: str) -> Any:
-        return text if client.protocol == "text" else render.parse(text)
+        return text if client.protocol == "text" else parse(text)
 
     # ---- commands -------------------------------------------------------------------------
 
