@@ -298,9 +298,14 @@ class CoachChannel:
         return at
 
     def step(self, cycle: int, play_mode: str) -> list[Delivery]:
-        """End of ``cycle``: release the messages players hear now, oldest first."""
-        if self._stepped is not None and cycle <= self._stepped:
-            raise ValueError(f"cycle {cycle} has already been stepped")
+        """End of a simulation step at game time ``cycle``: release what players hear now.
+
+        The same ``cycle`` may be stepped again while the game clock stands
+        (before kick-off and in stoppages the server keeps stepping and
+        delivering, one message per step); going back in time is an error.
+        """
+        if self._stepped is not None and cycle < self._stepped:
+            raise ValueError(f"cycle {cycle} is before the last step's cycle {self._stepped}")
         self._observe(cycle, play_mode)
         self._stepped = cycle
         out: list[Delivery] = []
