@@ -207,6 +207,14 @@ def test_time_only_goes_forward():
     ch.submit(10, "bko", RULE)
     with pytest.raises(ValueError):
         ch.submit(9, "bko", RULE)
-    ch.step(10, "bko")
+    assert [d.cycle for d in ch.step(10, "bko")] == [10]
     with pytest.raises(ValueError):
-        ch.step(10, "bko")
+        ch.step(9, "bko")
+
+
+def test_steps_while_the_clock_stands_deliver_one_message_each():
+    # Before kick-off the game time stays 0 while the server keeps stepping.
+    ch = CoachChannel()
+    for _ in range(3):
+        assert ch.submit(0, "before_kick_off", RULE).accepted
+    assert [len(ch.step(0, "before_kick_off")) for _ in range(4)] == [1, 1, 1, 0]
