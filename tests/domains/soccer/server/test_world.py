@@ -1,0 +1,143 @@
+"""The soccer world on the kernel: conformance, determinism, software in the loop, the protocol."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from domains.soccer.cli import match_config
+from domains.soccer.protocol.parse import parse
+from domains.soccer.server.world import SoccerWorld
+from mpades.agent import Agent, ThinkContext
+from mpades.config import parse_config
+from mpades.engine import AgentEntry, Engine
+from mpades.runner import run
+from mpades.testing import check_world
+from mpades.think import DeclaredClock
+
+SHORT = {"half_time": 5, "extra_half_time": 0, "kick_off_wait": 2}  # 50-cycle halves
+
+
+class Recorder(Agent):
+    """Keeps every sensation; sends ``plan[k]`` (a list of commands) in its k-th think cycle."""
+
+    def __init__(self, plan: list[list[str]] | None = None) -> None:
+        self.plan = plan or []
+        self.seen: list[Any] = []
+
+    def think(self, ctx: ThinkContext, sensation: Any) -> None:
+        self.seen.append(sensation)
+        k = len(self.seen) - 1
+        if k < len(self.plan):
+            for command in self.plan[k]:
+                ctx.act(command)
+
+
+def play(agents: dict[str, tuple[Agent, str, dict]], world: dict | None = None, *,
+         think_ticks: dict[str, int] | None = None, end_time: int = 2000,
+         seed: int = 0) -> tuple[SoccerWorld, Any]:
+    w = SoccerWorld(**{**SHORT, **(world or {})})
+    entries = [
+        AgentEntry(name, agent, DeclaredClock((think_ticks or {}).get(name, 0)), role, params)
+        for name, (agent, role, params) in agents.items()
+    ]
+    engine = Engine(w, entries, end_time=end_time, seed=seed)
+    stats = engine.run()
+    engine.close()
+    return w, stats
+
+
+def test_check_world_passes():
+    check_world(SoccerWorld, dict(SHORT), agents=[("a", "player"), ("b", "player"),
+                                                  ("c", "coach")], end_time=600)
+
+
+def test_a_match_is_reproducible_from_its_seed_and_differs_across_seeds():
+    def digest(seed: int) -> tuple[str, dict]:
+        summary = run(parse_config(match_config("chasers", "chasers", seed=seed, world=SHORT)))
+        return summary["digest"], summary["metrics"]
+
+    d1, m1 = digest(3)
+    d2, m2 = digest(3)
+    d3, _ = digest(4)
+    assert d1 == d2 and m1 == m2
+    assert d1 != d3
+    assert m1["play_mode"] == "time_over" and m1["cycles"] == 100
+
+
+def test_players_in_agent_processes_give_the_serial_digest():
+    config = match_config("chasers", "statues", seed=5, world=SHORT)
+    serial = run(parse_config(config))
+    for agent in config["agents"][:3]:
+        agent["host"] = "subprocess"
+    config["hosts"] = {"workers": 2}
+    parallel = run(parse_config(config))
+    assert parallel["digest"] == serial["digest"]
+    assert parallel["metrics"] == serial["metrics"]
+
+
+def test_structured_data_is_exactly_the_parsed_text_over_a_whole_game():
+    def sensations(protocol: str) -> list[list[Any]]:
+        agents = {f"p{k}": (Recorder([["(move -10 0)"]] + [["(dash 80)", "(turn 20)"]] * 300),
+                            "player", {"team": "A" if k < 2 else "B", "protocol": protocol})
+                  for k in range(4)}
+        agents["coach"] = (Recorder([["(eye on)"]]), "coach", {"team": "A", "protocol": protocol})
+        play(agents, end_time=1500, seed=11)
+        return [a.seen for a, _, _ in agents.values()]
+
+    text, data = sensations("text"), sensations("data")
+    assert len(text) == len(data)
+    kinds = set()
+    for t_seen, d_seen in zip(text, data, strict=True):
+        assert len(t_seen) == len(d_seen) > 100
+        for t_msgs, d_msgs in zip(t_seen, d_seen, strict=True):
+            assert all(isinstance(m, str) for m in t_msgs)
+            assert [parse(m) for m in t_msgs] == d_msgs
+            kinds.update(m["type"] for m in d_msgs)
+    assert {"init", "server_param", "player_type", "sense_body", "see", "hear",
+            "see_global"} <= kinds
+
+
+def test_a_player_that_thinks_longer_than_a_cycle_acts_a_cycle_late():
+    fast, slow = Recorder(), Recorder()
+    plan = [["(move -20 0)"]] + [["(dash 100)"]] * 60
+    fast.plan = slow.plan = plan
+
+    def speeds(agent: Recorder, think: int) -> list[float]:
+        play({"p": (agent, "player", {"team": "A", "protocol": "data"})},
+             world={"player_rand": 0.0, "kick_off_wait": 1}, think_ticks={"p": think},
+             end_time=300)
+        return [m["speed"] for msgs in agent.seen for m in msgs if m["type"] == "sense_body"]
+
+    # Sensed at 10c; 3 ticks of thinking: the dash arrives at 10c + 4, before the step at
+    # 10c + 10.  12 ticks: it arrives at 10c + 13, after that step, and waits for the next one.
+    quick = speeds(fast, 3)
+    late = speeds(slow, 12)
+    first_quick = next(k for k, v in enumerate(quick) if v > 0)
+    first_late = next(k for k, v in enumerate(late) if v > 0)
+    assert first_late == first_quick + 1
+
+
+def test_one_body_command_per_cycle_and_errors_as_the_server_replies():
+    agent = Recorder([["(move -20 0)"], ["(turn 90)", "(turn 90)", "(dash 100)", "(dosh 1)",
+                                         "(turn_neck 30)", "(turn_neck 30)"]])
+    w, _ = play({"p": (agent, "player", {"team": "A", "protocol": "text"})},
+                world={"player_rand": 0.0}, end_time=60)
+    bodies = [parse(m) for msgs in agent.seen for m in msgs if m.startswith("(sense_body")]
+    last = bodies[-1]
+    assert last["counts"]["turn"] == 1 and last["counts"]["dash"] == 0
+    assert last["counts"]["turn_neck"] == 1 and last["head_angle"] == 30
+    replies = [m for msgs in agent.seen for m in msgs if m.startswith("(error")]
+    assert replies == ["(error illegal_command_form)"]
+    assert w.metrics()["command_errors"] == 1
+
+
+def test_unknown_role_and_full_team_are_config_errors():
+    from mpades.config import ConfigError
+
+    with pytest.raises(ConfigError, match="role must be one of player, goalie, coach, trainer"):
+        play({"x": (Recorder(), "referee", {})})
+    crowd = {f"p{k}": (Recorder(), "player", {"team": "A"}) for k in range(12)}
+    with pytest.raises(ConfigError, match="no_more_player"):
+        play(crowd)
