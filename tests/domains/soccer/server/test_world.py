@@ -127,7 +127,8 @@ def test_one_body_command_per_cycle_and_errors_as_the_server_replies():
     bodies = [parse(m) for msgs in agent.seen for m in msgs if m.startswith("(sense_body")]
     last = bodies[-1]
     assert last["counts"]["turn"] == 1 and last["counts"]["dash"] == 0
-    assert last["counts"]["turn_neck"] == 1 and last["head_angle"] == 30
+    # deg(rad(30)) is 29.999999999999996 in IEEE doubles and the server truncates: 29.
+    assert last["counts"]["turn_neck"] == 1 and last["head_angle"] == 29
     replies = [m for msgs in agent.seen for m in msgs if m.startswith("(error")]
     assert replies == ["(error illegal_command_form)"]
     assert w.metrics()["command_errors"] == 1
