@@ -1,0 +1,75 @@
+"""``mpades bench soccer``: a full game of chasers vs chasers, timed per part.
+
+Plays one game (6000 cycles by default: two halves of ``half_time``) with
+noise on and the ``.rcg``/``.rcl`` written to a temporary folder, and reports
+cycles per second of wall time and the time per cycle spent in the server's
+parts: physics, referee, vision (see, sense_body, see_global), messages
+(hearing, rendering, delivering to agents) and logs, plus the rest (the
+kernel and the agents' thinking).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from typing import Any
+
+
+def register(bsub: argparse._SubParsersAction) -> None:
+    """Add ``mpades bench soccer`` (entry point of group ``mpades.benches``)."""
+    b = bsub.add_parser("soccer", help="a full game of chasers vs chasers, time per part")
+    b.add_argument("--half-time", type=int, default=300, help="seconds per half (300: 3000 cycles)")
+    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--no-digest", action="store_true", help="do not digest the events")
+    b.add_argument("--protocol", choices=("text", "data"), default="data")
+    b.add_argument("--json", action="store_true")
+    b.set_defaults(func=cmd_bench_soccer)
+
+
+def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
+                 protocol: str = "data") -> dict[str, Any]:
+    """Play one chasers-vs-chasers game and return the timings (see the module docstring)."""
+    from domains.soccer.cli import match_config
+    from domains.soccer.server.world import SoccerWorld
+    from mpades.canonical import Recorder
+    from mpades.config import parse_config
+    from mpades.engine import Engine
+    from mpades.runner import build
+
+    with tempfile.TemporaryDirectory() as tmp:
+        world = {"half_time": half_time, "extra_half_time": 0, "log_dir": tmp}
+        config = parse_config(match_config("chasers", "chasers", seed=seed, world=world,
+                                           protocol=protocol))
+        prepared = build(config)
+        engine = Engine(prepared.world, prepared.agents, end_time=config.end_time, seed=seed,
+                        recorder=Recorder() if digest else None)
+        start = time.perf_counter()
+        stats = engine.run()
+        engine.close()
+        wall = time.perf_counter() - start
+        soccer: SoccerWorld = prepared.world  # type: ignore[assignment]
+        assert soccer.stadium is not None
+        steps = soccer.metrics()["steps"]
+        cycles = soccer.metrics()["cycles"]
+        timing = dict(soccer.stadium.timing)
+    parts = {k: round(1e6 * v / steps, 1) for k, v in timing.items()}
+    parts["kernel_and_agents"] = round(1e6 * (wall - sum(timing.values())) / steps, 1)
+    return {
+        "cycles": cycles, "steps": steps, "wall_s": round(wall, 3),
+        "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts,
+        "digest": stats.digest, "score": [soccer.metrics()["score_l"], soccer.metrics()["score_r"]],
+    }
+
+
+def cmd_bench_soccer(args: argparse.Namespace) -> int:
+    result = bench_soccer(args.half_time, args.seed, not args.no_digest, args.protocol)
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"soccer: {result['steps']} steps ({result['cycles']} cycles) in {result['wall_s']} s "
+          f"= {result['cycles_per_s']} cycles/s, score {result['score'][0]}-{result['score'][1]}")
+    for part, us in result["us_per_cycle"].items():
+        print(f"  {part:18} {us:8.1f} us/cycle")
+    return 0
