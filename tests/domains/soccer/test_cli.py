@@ -1,0 +1,82 @@
+"""``mpades soccer match`` and ``mpades soccer script``: output, logs and one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from domains.soccer.rcg_reader import read_rcg
+from mpades.cli import main
+
+SHORT = ["--set", "half_time=3", "--set", "extra_half_time=0", "--set", "kick_off_wait=2"]
+
+
+def test_match_prints_score_and_statistics_and_writes_the_logs(tmp_path, capsys):
+    out = tmp_path / "game"
+    assert main(["soccer", "match", "--left", "chasers", "--right", "statues", "--seed", "2",
+                 "--out", str(out), *SHORT]) == 0
+    text = capsys.readouterr().out
+    head = text.splitlines()[0]
+    assert head.startswith("chasers ") and " statues " in head and "60 cycles" in head
+    for label in ("possession", "shots", "passes", "set plays", "fouls", "yellow / red"):
+        assert label in text
+    rcg = sorted(out.glob("*.rcg"))
+    assert len(rcg) == 1 and len(sorted(out.glob("*.rcl"))) == 1
+    summary = json.loads((out / "summary.json").read_text())
+    log = read_rcg(rcg[0])
+    assert log.version == 6
+    final = log.teams[-1]
+    assert (final.score_l, final.score_r) == (summary["metrics"]["score_l"],
+                                              summary["metrics"]["score_r"])
+
+
+def test_match_json_and_coach(tmp_path, capsys):
+    assert main(["soccer", "match", "--left", "chasers", "--right", "chasers", "--coach", "sayer",
+                 "--out", str(tmp_path), "--json", *SHORT]) == 0
+    metrics = json.loads(capsys.readouterr().out)
+    assert metrics["team_l"] == "chasers_l" and metrics["cycles"] == 60
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--left", "chasers", "--right", "strikers"], "unknown team 'strikers' (teams: chasers, statues"),
+        (["--left", "chasers", "--right", "chasers", "--set", "bal_decay=1"],
+         "unknown parameter 'bal_decay' (did you mean 'ball_decay'?)"),
+        (["--left", "chasers", "--right", "chasers", "--set", "half_time=x"],
+         "half_time=x: expected an integer"),
+        (["--left", "chasers", "--right", "chasers", "--coach", "r=nobody"], "unknown coach 'nobody'"),
+    ],
+)
+def test_match_errors_are_one_line_with_exit_2(tmp_path, capsys, args, needle):
+    assert main(["soccer", "match", *args, "--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1
+    assert not (tmp_path / "x").exists()
+
+
+def test_script_moves_ball_and_players_and_writes_the_rcg(tmp_path, capsys):
+    script = tmp_path / "drill.jsonl"
+    script.write_text(
+        '{"cycle": 0, "trainer": ["(change_mode play_on)", "(move (ball) 0 0 1 0 0)",'
+        ' "(move (player l 1) -1 0 0 0 0)"]}\n'
+        '{"cycle": 2, "commands": [["l", 1, "(kick 50 0)"]]}\n'
+    )
+    out = tmp_path / "run"
+    assert main(["soccer", "script", str(script), "--out", str(out), "--cycles", "10",
+                 "--set", "coach=true", "--set", "ball_rand=0", "--set", "player_rand=0"]) == 0
+    assert "10 steps" in capsys.readouterr().out
+    log = read_rcg(next(out.glob("*.rcg")))
+    xs = [show.ball[0] for show in log.shows]
+    assert xs[0] > 0 and xs[-1] > xs[2] + 3  # the ball rolled, then was kicked forward
+    players = {(p.side, p.unum) for p in log.shows[-1].players if p.state != 0}
+    assert players == {("l", 1)}
+
+
+def test_malformed_script_line_is_one_line_error(tmp_path, capsys):
+    script = tmp_path / "bad.jsonl"
+    script.write_text('{"cycle": 0}\n{"cycle": 1, "commands": [["l", 0, "(dash 1)"]]}\n')
+    assert main(["soccer", "script", str(script), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "bad.jsonl:2: commands[0]" in err and err.count("\n") == 1
