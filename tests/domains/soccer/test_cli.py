@@ -59,8 +59,8 @@ def test_match_errors_are_one_line_with_exit_2(tmp_path, capsys, args, needle):
 def test_script_moves_ball_and_players_and_writes_the_rcg(tmp_path, capsys):
     script = tmp_path / "drill.jsonl"
     script.write_text(
-        '{"cycle": 0, "trainer": ["(change_mode play_on)", "(move (ball) 0 0 1 0 0)",'
-        ' "(move (player l 1) -1 0 0 0 0)"]}\n'
+        '{"cycle": 0, "trainer": ["(change_mode play_on)", "(move (ball) 0 0 0 0.5 0)",'
+        ' "(move (player l 1) 0.3 0.5 0 0 0)"]}\n'
         '{"cycle": 2, "commands": [["l", 1, "(kick 50 0)"]]}\n'
     )
     out = tmp_path / "run"
@@ -69,7 +69,8 @@ def test_script_moves_ball_and_players_and_writes_the_rcg(tmp_path, capsys):
     assert "10 steps" in capsys.readouterr().out
     log = read_rcg(next(out.glob("*.rcg")))
     xs = [show.ball[0] for show in log.shows]
-    assert xs[0] > 0 and xs[-1] > xs[2] + 3  # the ball rolled, then was kicked forward
+    assert xs[:2] == [0.5, 0.97]  # rolling with ball_decay 0.94
+    assert xs[-1] > xs[2] + 3  # then kicked forward
     players = {(p.side, p.unum) for p in log.shows[-1].players if p.state != 0}
     assert players == {("l", 1)}
 
