@@ -119,6 +119,8 @@ class Stadium:
         self.coaches: dict[int, Client] = {}
         self.subs_done = {LEFT: 0, RIGHT: 0}
         self.substituted: set[int] = set()
+        #: substitutions to each type after the first kick-off (Team::ptypeUsedCount)
+        self.type_used: dict[int, Counter[int]] = {LEFT: Counter(), RIGHT: Counter()}
         # Logs as the server writes them (game_logging / text_logging), into log_dir only:
         # a world without a log folder (tests, sweeps) writes no files.
         p = self.params
@@ -403,36 +405,58 @@ class Stadium:
         return "in_field"
 
     def _change_player_type(self, client: Client, side: int, unum: int, type_id: int) -> None:
-        s = self.state
+        """``(change_player_type UNUM TYPE)`` as ``OnlineCoach::change_player_type`` checks it."""
+        s, sp, pp = self.state, self.params, self.player_params
+        total = sp.half_time * 10 * sp.nr_normal_halfs + sp.extra_half_time * 10 * sp.nr_extra_halfs
         if s.play_mode == PlayMode.play_on:
-            self._reply(client, "(error cannot_change_player_type_during_playon)")
+            self._reply(client, "(warning cannot_sub_while_playon)")
             return
-        if not 0 <= type_id < len(self.types):
+        if sp.half_time >= 0 and s.time >= total:
+            self._reply(client, "(warning cannot_sub_while_penalty_shootouts)")
+            return
+        if self.subs_done[side] >= pp.subs_max:
+            self._reply(client, "(warning no_subs_left)")
+            return
+        if not 0 <= type_id < pp.player_types:
             self._reply(client, "(error out_of_range_player_type)")
             return
+        free_default = type_id == 0 and pp.allow_mult_default_type
+        if not free_default and 0 < self.type_used[side][type_id] >= pp.pt_max:
+            self._reply(client, "(warning no_left_of_that_type)")
+            return
         i = player_index(side, unum)
-        if not s.enabled[i]:
-            self._reply(client, "(error no_such_player)")
+        if i not in self.players or not s.enabled[i]:
+            self._reply(client, "(warning no_such_player)")
             return
-        if self._kicked_off and self.subs_done[side] >= self.player_params.subs_max:
-            self._reply(client, "(error no_more_substitute)")
+        on_field = sum(1 for j in self.substituted
+                       if (j < N_TEAM) == (side == LEFT) and s.type_id[j] == type_id)
+        if not free_default and on_field >= pp.pt_max and not (
+                i in self.substituted and s.type_id[i] == type_id):
+            self._reply(client, "(warning max_of_that_type_on_field)")
             return
-        same_type = [j for j in self.players if (j < N_TEAM) == (side == LEFT) and j != i
-                     and s.type_id[j] == type_id]
-        if type_id != 0 and len(same_type) >= self.player_params.pt_max:
-            self._reply(client, "(error max_of_that_type_on_field)")
-            return
+        self._substitute(i, type_id)
+        self._reply(client, f"(ok change_player_type {unum} {type_id})")
+
+    def _substitute(self, i: int, type_id: int) -> None:
+        """``Stadium::substitute``: the new type, a full recovery, the broadcast; counted after
+        the first kick-off."""
+        s = self.state
+        side = LEFT if i < N_TEAM else RIGHT
         hetero.apply_type(s, i, self.types[type_id])
         self.substituted.add(i)
         self.physics.recover_all(i)
-        if self._kicked_off:
+        if s.time > 0:
             self.subs_done[side] += 1
-        self._reply(client, f"(ok change_player_type {unum} {type_id})")
+            self.type_used[side][type_id] += 1
+        unum = i % N_TEAM + 1
         for other in self.players.values():
-            if other.side == side:
-                self._reply(other, f"(change_player_type {unum} {type_id})")
-            else:
-                self._reply(other, f"(change_player_type {unum})")
+            mine = other.side == side
+            self._reply(other, f"(change_player_type {unum} {type_id})" if mine
+                        else f"(change_player_type {unum})")
+        for coach in self.coaches.values():  # the same texts as the players (broadcastSubstitution)
+            mine = coach.side == side
+            self._reply(coach, f"(change_player_type {unum} {type_id})" if mine
+                        else f"(change_player_type {unum})")
 
     # ---- referee callbacks ------------------------------------------------------------------
 
@@ -441,13 +465,7 @@ class Stadium:
         changes = hetero.first_kick_off_assignment(self.state, self.types, self.player_params,
                                                    self.params, self.substituted)
         for i, type_id in changes:
-            self.physics.recover_all(i)
-            side = LEFT if i < N_TEAM else RIGHT
-            unum = i % N_TEAM + 1
-            for other in self.players.values():
-                text = (f"(change_player_type {unum} {type_id})" if other.side == side
-                        else f"(change_player_type {unum})")
-                self._reply(other, text)
+            self._substitute(i, type_id)
 
     # ---- trainer --------------------------------------------------------------------------------
 
