@@ -34,7 +34,9 @@ def test_unums_follow_connection_order_and_teams_fill_up():
         st.connect_player("bad name")
     first = st.sensations()[("player", 1)]
     assert first[0] == "(init l 2 before_kick_off)"
-    assert first[1].startswith("(server_param ") and first[-1] == "(ok synch_see)"
+    assert first[1].startswith("(server_param ") and first[2].startswith("(player_param ")
+    assert first[3:21] == [m for m in first if m.startswith("(player_type ")]
+    assert first[21] == "(ok synch_see)" and first[22].startswith("(sense_body 0 ")
 
 
 def test_substitutions_follow_the_online_coach_rules():
@@ -45,7 +47,8 @@ def test_substitutions_follow_the_online_coach_rules():
     st.coach_command(LEFT, "(change_player_type 9 4)")  # not connected
     st.coach_command(LEFT, "(change_player_type 2 18)")
     got = replies(st)
-    assert got == ["(ok change_player_type 2 5)", "(change_player_type 2 5)",
+    # the broadcast reaches the coach before the ok, as Stadium::substitute sends it first
+    assert got == ["(change_player_type 2 5)", "(ok change_player_type 2 5)",
                    "(warning max_of_that_type_on_field)", "(warning no_such_player)",
                    "(error out_of_range_player_type)"]
     assert st.state.type_id[1] == 5
