@@ -46,14 +46,14 @@ def test_substitutions_follow_the_online_coach_rules():
     st.coach_command(LEFT, "(change_player_type 3 5)")  # type 5 already on the field
     st.coach_command(LEFT, "(change_player_type 9 4)")  # not connected
     st.coach_command(LEFT, "(change_player_type 2 18)")
-    got = replies(st)
     # the broadcast reaches the coach before the ok, as Stadium::substitute sends it first
     assert got == ["(change_player_type 2 5)", "(ok change_player_type 2 5)",
                    "(warning max_of_that_type_on_field)", "(warning no_such_player)",
                    "(error out_of_range_player_type)"]
     assert st.state.type_id[1] == 5
     # the opponents learn that a player changed, not to which type
-    assert "(change_player_type 2)" in st.sensations()[("player", 11)]
+    assert "(change_player_type 2)" in sent[("player", 11)]
+    assert "(change_player_type 2 5)" in sent[("player", 0)]
     st.change_mode(PlayMode.play_on)
     st.coach_command(LEFT, "(change_player_type 3 6)")
     assert replies(st) == ["(warning cannot_sub_while_playon)"]
