@@ -46,6 +46,9 @@ def test_substitutions_follow_the_online_coach_rules():
     st.coach_command(LEFT, "(change_player_type 3 5)")  # type 5 already on the field
     st.coach_command(LEFT, "(change_player_type 9 4)")  # not connected
     st.coach_command(LEFT, "(change_player_type 2 18)")
+    sent = st.sensations()
+    got = [m for m in sent[("coach", LEFT)] if m.startswith(("(ok", "(warning", "(error",
+                                                            "(change_player_type"))]
     # the broadcast reaches the coach before the ok, as Stadium::substitute sends it first
     assert got == ["(change_player_type 2 5)", "(ok change_player_type 2 5)",
                    "(warning max_of_that_type_on_field)", "(warning no_such_player)",
