@@ -25,7 +25,7 @@ def test_passes_interceptions_shots_and_possession():
     # l10 kicks from x=0: 2 / 0.06 = 33 m of travel cannot reach the goal 52.5 m away
     kick(stats, s, 9, ball=(0.0, 0.0), vel=(2.0, 0.0))
     # r3 kicks wide of the left goal
-    kick(stats, s, 13, ball=(-40.0, 0.0), vel=(-2.0, 1.0))
+    kick(stats, s, 13, ball=(-40.0, 0.0), vel=(-2.0, 1.5))  # crosses at y = 9.4
     out = stats.summary(s)
     # l2->l3 pass, l3->r2 and l10->r3 intercepted, r2->l9 intercepted, l9->l10 pass
     assert (out["passes_l"], out["intercepted_l"], out["intercepted_r"]) == (2, 2, 1)
