@@ -23,13 +23,13 @@ def register(bsub: argparse._SubParsersAction) -> None:
     b.add_argument("--half-time", type=int, default=300, help="seconds per half (300: 3000 cycles)")
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--no-digest", action="store_true", help="do not digest the events")
-    b.add_argument("--protocol", choices=("text", "data"), default="data")
+    b.add_argument("--protocol", choices=("text", "data"), default="text")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=cmd_bench_soccer)
 
 
 def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
-                 protocol: str = "data") -> dict[str, Any]:
+                 protocol: str = "text") -> dict[str, Any]:
     """Play one chasers-vs-chasers game and return the timings (see the module docstring)."""
     from domains.soccer.cli import match_config
     from domains.soccer.server.world import SoccerWorld

@@ -33,8 +33,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--out", required=True, help="folder for the .rcg, .rcl, summary.json")
     m.add_argument("--set", action="append", default=[], metavar="K=V",
                    help="a server or player parameter, e.g. --set ball_decay=0.94")
-    m.add_argument("--protocol", choices=("text", "data"), default="data",
-                   help="what in-process players are sent: the server's text or structured data")
+    m.add_argument("--protocol", choices=("text", "data"), default=None,
+                   help="what the players are sent: the server's text or structured data "
+                   "(default: each team's own choice)")
     m.add_argument("--trace", action="store_true", help="also write the mpades trace")
     m.add_argument("--json", action="store_true", help="print the summary as JSON")
     m.set_defaults(func=cmd_match)
@@ -73,7 +74,7 @@ def _run(config: dict[str, Any], out: Path) -> dict[str, Any]:
 
 
 def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str] | None = None,
-                 world: dict[str, Any] | None = None, protocol: str = "data",
+                 world: dict[str, Any] | None = None, protocol: str | None = None,
                  trace: bool = False) -> dict[str, Any]:
     """The run config (as a mapping) of a match between two teams."""
     from domains.soccer.teams import coach_agent, team_agents
@@ -81,8 +82,9 @@ def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str
     name_l, name_r = left.rpartition(":")[2], right.rpartition(":")[2]
     if name_l == name_r:
         name_l, name_r = f"{name_l}_l", f"{name_r}_r"
-    agents = team_agents(left, "l", name_l, protocol=protocol)
-    agents += team_agents(right, "r", name_r, protocol=protocol)
+    options = {} if protocol is None else {"protocol": protocol}
+    agents = team_agents(left, "l", name_l, **options)
+    agents += team_agents(right, "r", name_r, **options)
     for side, coach in (coaches or {}).items():
         agents.append(coach_agent(coach, side, name_l if side == "l" else name_r))
     return {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,

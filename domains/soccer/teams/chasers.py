@@ -11,19 +11,29 @@ referee's ``hear``), never the world's state.  Each cycle a chaser
 * without the ball in view, turns 60 degrees to look for it.
 
 Used by the tests and the benchmark (``mpades bench soccer``); a baseline, not
-a team worth coaching.
+a team worth coaching.  With ``protocol = "text"`` a chaser reads the server's
+text with a few regular expressions for just what it needs (the ball, the goal,
+the referee, its stamina), as lean clients do; with ``"data"`` it reads the
+structured messages.
 """
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
-from domains.soccer.protocol.parse import parse
 from domains.soccer.teams.formation import kick_off_position
 from mpades.agent import Agent, AgentSetup, ThinkContext
 
 KICKABLE = 1.0  # a little under player_size + ball_size + kickable_margin of every type
 PLACE_MODES = frozenset({"before_kick_off", "goal_l", "goal_r", "half_time"})
+
+_NUM = r"(-?[0-9.e+-]+)"
+_BALL = re.compile(rf"\(\(b\) {_NUM} {_NUM}")
+_GOAL = {"l": re.compile(rf"\(\(g r\) {_NUM} {_NUM}"), "r": re.compile(rf"\(\(g l\) {_NUM} {_NUM}")}
+_STAMINA = re.compile(rf"\(stamina {_NUM} ")
+_REFEREE = re.compile(r"\(hear \d+ referee ([a-z_0-9]+)\)")
+_INIT = re.compile(r"\(init ([lr]) (\d+) ")
 
 
 class Chaser(Agent):
@@ -42,21 +52,18 @@ class Chaser(Agent):
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
         ball = goal = None
         for msg in sensation or ():
-            m = parse(msg) if isinstance(msg, str) else msg
-            kind = m["type"]
+            if isinstance(msg, str):
+                ball, goal = self._read_text(msg, ball, goal)
+                continue
+            kind = msg["type"]
             if kind == "see":
-                ball, goal = self._look(m["objects"])
+                ball, goal = self._look(msg["objects"])
             elif kind == "sense_body":
-                self.stamina = m["stamina"]
-            elif kind == "hear" and m["sender"] == "referee":
-                mode = m["message"]
-                if mode.startswith("goal_"):
-                    mode = mode[:6]  # goal_l_1 -> goal_l
-                if mode != self.mode:
-                    self.mode = mode
-                    self.placed = False
+                self.stamina = msg["stamina"]
+            elif kind == "hear" and msg["sender"] == "referee":
+                self._referee(msg["message"])
             elif kind == "init":
-                self.side, self.unum = m["side"], m["unum"]
+                self.side, self.unum = msg["side"], msg["unum"]
         if self.mode in PLACE_MODES:
             if not self.placed:
                 x, y = kick_off_position(self.unum)
@@ -75,6 +82,33 @@ class Chaser(Agent):
         else:
             ctx.act("(dash 100)" if self.stamina > 2500 else "(dash 30)")
 
+    def _referee(self, mode: str) -> None:
+        if mode.startswith("goal_"):
+            mode = mode[:6]  # goal_l_1 -> goal_l
+        if mode != self.mode:
+            self.mode = mode
+            self.placed = False
+
+    def _read_text(self, msg: str, ball: Any, goal: Any) -> tuple[Any, Any]:
+        if msg.startswith("(see "):
+            m = _BALL.search(msg)
+            ball = (float(m.group(1)), int(m.group(2))) if m else None
+            g = _GOAL[self.side].search(msg)
+            goal = int(g.group(2)) if g else None
+        elif msg.startswith("(sense_body "):
+            m = _STAMINA.search(msg)
+            if m:
+                self.stamina = float(m.group(1))
+        elif msg.startswith("(hear "):
+            m = _REFEREE.match(msg)
+            if m:
+                self._referee(m.group(1))
+        elif msg.startswith("(init "):
+            m = _INIT.match(msg)
+            if m:
+                self.side, self.unum = m.group(1), int(m.group(2))
+        return ball, goal
+
     def _look(self, objects: list[dict[str, Any]]) -> tuple[tuple[float, int] | None, int | None]:
         target = "g r" if self.side == "l" else "g l"
         ball = goal = None
@@ -91,7 +125,7 @@ def _is(msg: Any, kind: str) -> bool:
     return msg.startswith(f"({kind} ") if isinstance(msg, str) else msg.get("type") == kind
 
 
-def team(side: str, name: str, protocol: str = "data", **_: Any) -> list[dict[str, Any]]:
+def team(side: str, name: str, protocol: str = "text", **_: Any) -> list[dict[str, Any]]:
     """Eleven chasers (unum 1 connects as the goalie) for ``side`` named ``name``."""
     return [
         {"name": f"{side}{unum}", "type": "domains.soccer.teams.chasers:Chaser",

@@ -66,6 +66,14 @@ def test_a_match_is_reproducible_from_its_seed_and_differs_across_seeds():
     assert m1["play_mode"] == "time_over" and m1["cycles"] == 100
 
 
+def test_chasers_play_the_same_game_from_text_and_from_data():
+    def metrics(protocol: str) -> dict:
+        config = match_config("chasers", "chasers", seed=8, world=SHORT, protocol=protocol)
+        return run(parse_config(config))["metrics"]
+
+    assert metrics("text") == metrics("data")
+
+
 def test_players_in_agent_processes_give_the_serial_digest():
     config = match_config("chasers", "statues", seed=5, world=SHORT)
     serial = run(parse_config(config))
