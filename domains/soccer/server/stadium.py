@@ -33,7 +33,7 @@ from domains.soccer.rcg import RcgWriter
 from domains.soccer.rcl import RclWriter
 from domains.soccer.server import hetero
 from domains.soccer.server.audio import Audio
-from domains.soccer.server.body import sense_body
+from domains.soccer.server.body import sense_bodies
 from domains.soccer.server.field import PLAYMODE_BY_NAME, STOPPAGE_MODES, PlayMode
 from domains.soccer.server.physics import Physics
 from domains.soccer.server.referee import Referee
@@ -553,18 +553,20 @@ class Stadium:
         referee = [{"type": "hear", "time": int(s.time), "sender": "referee", "message": m}
                    for m in self._drain_referee()]
         out: dict[tuple[str, int], list[Any]] = {}
-        vision_s = 0.0
+        v0 = perf_counter()
+        listening = [i for i, c in self.players.items() if not c.silent and s.enabled[i]]
+        bodies = dict(zip(listening, sense_bodies(self.params, s, listening), strict=True))
+        sees = self.vision.see_all() if listening else []
+        vision_s = perf_counter() - v0
         for i, client in self.players.items():
             msgs, client.outbox = client.outbox, []
             if client.silent:
                 continue
             data = list(referee)
             data.extend(self.audio.deliver(i))
-            if s.enabled[i]:
-                v0 = perf_counter()
-                data.append(sense_body(self.params, s, i))
-                see = self.vision.see(i)
-                vision_s += perf_counter() - v0
+            if i in bodies:
+                data.append(bodies[i])
+                see = sees[i]
                 if see is not None:
                     data.append(see)
             if client.protocol == "text":
