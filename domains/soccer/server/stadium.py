@@ -99,7 +99,9 @@ class Stadium:
         # Independent streams: vision draws never change the game's physics.
         type_rng, physics_rng, referee_rng, vision_rng, audio_rng = root.spawn(5)
         self.state = GameState()
-        self.types = hetero.generate_types(self.params, self.player_params, type_rng)
+        # The player params then carry the seed of the types, as the server reports it.
+        self.player_params, self.types = hetero.player_types_for_game(
+            self.params, self.player_params, type_rng)
         for i in range(22):
             hetero.apply_type(self.state, i, self.types[0])
         # Physics and referee call each other (touch hooks, recovery, collisions).
