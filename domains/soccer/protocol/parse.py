@@ -85,7 +85,7 @@ from typing import Any
 from domains.soccer.params import PLAYER_PARAM_NAMES, SERVER_PARAM_NAMES, PlayerParams, ServerParams
 from domains.soccer.protocol.render import SENSE_BODY_COUNTS
 
-__all__ = ["parse", "ParseError", "tokenize", "read_sexp"]
+__all__ = ["parse", "ParseError", "read_sexp"]
 
 
 class ParseError(ValueError):
@@ -97,11 +97,6 @@ class Quoted(str):
 
 
 _TOKEN = re.compile(r'"[^"]*"|[()]|[^\s()"]+')
-
-
-def tokenize(text: str) -> list[str]:
-    """Tokens of an S-expression: ``(``, ``)``, quoted strings (with quotes), atoms."""
-    return _TOKEN.findall(text)
 
 
 def read_sexp(text: str) -> list[Any]:
