@@ -137,8 +137,9 @@ class CommandEffects:
         t = self.state.ptype[i]
         return float(t[T_SIZE] + self.params.ball_size + t[T_KICKABLE_MARGIN])
 
-    def collisions(self) -> None:  # provided by Physics
-        raise NotImplementedError
+    if TYPE_CHECKING:  # provided by Collisions
+
+        def collisions(self) -> None: ...
 
     # ---- dash ---------------------------------------------------------------------------------
 

@@ -37,13 +37,12 @@ import numpy as np
 
 from domains.soccer.params import ServerParams
 from domains.soccer.server.angles import normalize
+from domains.soccer.server.collisions import Collisions
 from domains.soccer.server.commands_effects import CommandEffects
-from domains.soccer.server.field import EPS, GOAL_POST_RADIUS, PITCH_HALF_LENGTH, PlayMode
+from domains.soccer.server.field import EPS, GOAL_POST_RADIUS, PITCH_HALF_LENGTH
 from domains.soccer.server.posts import post_move
 from domains.soccer.server.state import (
     BALL,
-    BALL_COLLIDE,
-    BALL_TO_PLAYER,
     C_DASH,
     DISCARD,
     FOUL_CHARGED,
@@ -51,7 +50,6 @@ from domains.soccer.server.state import (
     KICK,
     KICK_FAULT,
     N_PLAYERS,
-    PLAYER_COLLIDE,
     POST_COLLIDE,
     RED_CARD,
     SIDES,
@@ -73,8 +71,6 @@ from domains.soccer.server.state import (
 #: the server's ServerParam::WIND_WEIGHT
 WIND_WEIGHT = 10000.0
 
-#: the strict upper triangle of the player pairs (i < j), the server's collision loop order
-_UPPER = np.triu(np.ones((N_PLAYERS, N_PLAYERS), dtype=bool), 1)
 _KEEP_FLAGS = STAND | GOALIE | DISCARD | YELLOW_CARD | RED_CARD
 
 
@@ -124,7 +120,7 @@ class NullHooks:
         pass
 
 
-class Physics(CommandEffects):
+class Physics(CommandEffects, Collisions):
     """The physics of one game on ``state`` (see the module docstring)."""
 
     def __init__(self, params: ServerParams, state: GameState, rng: np.random.Generator,
@@ -169,7 +165,7 @@ class Physics(CommandEffects):
         self._neg_randp = -self._randp
         self._views: dict[int, np.ndarray] = {}
         self._limits_key = b""
-        self._limits: tuple[np.ndarray, np.ndarray] = (np.empty(0), np.empty(0))
+        self._limits = (np.empty(0), np.empty(0))
         # each leg's dash direction rate and unit vector (relative to the body), set by dash_leg
         self._leg_rate = np.zeros((N_PLAYERS, 2))
         self._leg_unit = np.ones((N_PLAYERS, 2), dtype=np.complex128)
@@ -359,123 +355,6 @@ class Physics(CommandEffects):
         py = self.params.goal_width * 0.5 + GOAL_POST_RADIUS
         close = np.hypot(ax - px, np.abs(pos[:, 1]) - py) <= reach
         return np.flatnonzero(close) if close.any() else None
-
-    def collisions(self) -> None:
-        """``Stadium::collisions``: separate overlapping ball–player and player–player pairs.
-
-        Up to 10 rounds; in each, every overlapping pair (found on the
-        positions at the start of the round) proposes new positions and each
-        object moves to the mean of its proposals.  Ball–player: the player
-        holding the ball is exempt; the referee hears ``ball_touched``; in
-        play_on both move apart from the midpoint, otherwise only the player
-        is pushed off the ball.  Every object that collided ends with
-        ``vel *= -0.1``.
-        """
-        self._refresh_constants()
-        self._collide()
-
-    def _collide(self) -> None:
-        s = self.state
-        size = self._size
-        zpos = self._z(s.pos)
-        players = zpos[:N_PLAYERS]
-        ball_limit, pair_limit = self._collision_limits()
-        if s.ball_catcher >= 0:
-            ball_limit = ball_limit.copy()
-            ball_limit[s.ball_catcher] = -1.0
-        collided = None
-        for _ in range(10):
-            ball_hit = np.abs(players - zpos[BALL]) < ball_limit
-            pair_hit = np.abs(players[:, None] - players[None, :]) < pair_limit
-            any_ball, any_pair = ball_hit.any(), pair_hit.any()
-            if not any_ball and not any_pair:
-                break
-            if collided is None:
-                collided = np.zeros(23, dtype=bool)
-            total = np.zeros(23, dtype=np.complex128)
-            count = np.zeros(23)
-            if any_ball:
-                hit = np.flatnonzero(ball_hit)
-                s.flags[hit] |= BALL_TO_PLAYER | BALL_COLLIDE
-                for i in hit.tolist():
-                    self.hooks.ball_touched(i)
-                ball = zpos[BALL]
-                if s.play_mode == PlayMode.play_on:
-                    ball_new, player_new = self._separate_pairs(np.full(hit.size, BALL), hit)
-                    total[BALL] += ball_new.sum()
-                else:  # only the player is pushed off the ball, which stays (but counts as collided)
-                    b2p = zpos[hit] - ball
-                    for k in np.flatnonzero(b2p == 0).tolist():
-                        b2p[k] = np.exp(1j * self._uniform(-math.pi, math.pi))
-                    player_new = ball + b2p * ((size[BALL] + size[hit] + EPS) / np.maximum(np.abs(b2p), EPS))
-                    total[BALL] += ball * hit.size
-                count[BALL] += hit.size
-                total[hit] += player_new
-                count[hit] += 1
-            if any_pair:
-                first, second = np.nonzero(pair_hit)
-                s.flags[first] |= PLAYER_COLLIDE
-                s.flags[second] |= PLAYER_COLLIDE
-                a_new, b_new = self._separate_pairs(first, second)
-                np.add.at(total, first, a_new)
-                np.add.at(total, second, b_new)
-                count[:N_PLAYERS] += np.bincount(first, minlength=N_PLAYERS)
-                count[:N_PLAYERS] += np.bincount(second, minlength=N_PLAYERS)
-            moved = count > 0
-            zpos[moved] = total[moved] / count[moved]
-            collided |= moved
-        if collided is not None:
-            s.vel[collided] *= -0.1
-
-    def _collision_limits(self) -> tuple[np.ndarray, np.ndarray]:
-        """Touching distances ball–player (22,) and player–player (22, 22; i < j), -1 where no pair.
-
-        Cached until the enabled players or their sizes change.
-        """
-        s = self.state
-        key = s.enabled.tobytes() + self._size.tobytes()
-        if key != self._limits_key:
-            on, size = s.enabled, self._size
-            self._limits = (
-                np.where(on, size[BALL] + size[:N_PLAYERS], -1.0),
-                np.where(_UPPER & on[:, None] & on[None, :],
-                         size[:N_PLAYERS, None] + size[None, :N_PLAYERS], -1.0),
-            )
-            self._limits_key = key
-        return self._limits
-
-    def _separate_pairs(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``Stadium::calcCollisionPos`` for the pairs (a[k], b[k]) at once (complex positions).
-
-        Each pair is placed (sum of sizes)/2 + EPS either side of its midpoint
-        (at a random angle if they coincide), then pushed apart by 0.01 % steps
-        (at most 10) while rounding still leaves them overlapping.
-        """
-        zpos, size = self._z(self.state.pos), self._size
-        pa, pb = zpos[a], zpos[b]
-        mid = (pa + pb) / 2.0
-        ma, mb = pa - mid, pb - mid
-        sum_size = size[a] + size[b]
-        half = sum_size / 2.0 + EPS
-        ra, rb = np.abs(ma), np.abs(mb)
-        ma *= half / np.maximum(ra, EPS)
-        mb *= half / np.maximum(rb, EPS)
-        same = (pa == pb) | ((ra < EPS) & (rb < EPS))
-        for k in np.flatnonzero(same).tolist():
-            ang = self._uniform(-math.pi, math.pi)
-            ma[k] = half[k] * np.exp(1j * ang)
-            mb[k] = half[k] * np.exp(1j * normalize(ang + math.pi))
-        apos, bpos = mid + ma, mid + mb
-        limit = sum_size * sum_size
-        for _ in range(10):
-            gap = apos - bpos
-            short = gap.real * gap.real + gap.imag * gap.imag < limit
-            if not short.any():
-                break
-            ma = np.where(short, ma * 1.0001, ma)
-            mb = np.where(short, mb * 1.0001, mb)
-            apos, bpos = mid + ma, mid + mb
-        return apos, bpos
 
     # ---- step part 3: stamina ----------------------------------------------------------------
 
