@@ -111,6 +111,7 @@ class Stadium:
             recover=lambda i: self.physics.recover_all(i),
             on_first_kick_off=self._assign_types,
             collisions=lambda: self.physics.collisions(),
+            on_half_time=self._turn_wind,
         )
         self.physics = Physics(self.params, self.state, physics_rng, self.referee)
         self.vision = Vision(self.params, self.state, vision_rng)
@@ -468,6 +469,10 @@ class Stadium:
                                                    self.params, self.substituted)
         for i, type_id in changes:
             self._substitute(i, type_id)
+
+    def _turn_wind(self) -> None:
+        """``Weather::halfTime``: the teams change ends, so the wind turns round."""
+        np.negative(self.physics.wind_vector, out=self.physics.wind_vector)
 
     # ---- trainer --------------------------------------------------------------------------------
 
