@@ -284,6 +284,8 @@ class SoccerWorld(WorldModel):
             team_r=s.team_names[1],
             commands=int(st.stats["commands"]),
             command_errors=int(st.stats["command_errors"]),
+            coach_messages_l=int(st.stats["coach_said_l"]),
+            coach_messages_r=int(st.stats["coach_said_r"]),
             logs=[p.rpartition("/")[2] for p in getattr(self, "_log_paths", [])],
         )
         return out

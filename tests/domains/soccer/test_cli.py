@@ -36,6 +36,8 @@ def test_match_json_and_coach(tmp_path, capsys):
                  "--out", str(tmp_path), "--json", *SHORT]) == 0
     metrics = json.loads(capsys.readouterr().out)
     assert metrics["team_l"] == "chasers_l" and metrics["cycles"] == 60
+    # the sayer's three CLang messages were accepted by the left channel; the right has no coach
+    assert (metrics["coach_messages_l"], metrics["coach_messages_r"]) == (3, 0)
 
 
 @pytest.mark.parametrize(
