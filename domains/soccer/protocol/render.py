@@ -70,7 +70,22 @@ def render_object(o: dict[str, Any]) -> str:
 
 
 def _see(d: dict[str, Any]) -> str:
-    return f"(see {d['time']}" + "".join(" " + render_object(o) for o in d["objects"]) + ")"
+    # Flags, goals, the ball and lines are most of a see: formatted inline, without a call.
+    out = [f"(see {d['time']}"]
+    append = out.append
+    for o in d["objects"]:
+        name = o["name"]
+        if name == "p":
+            append(render_object(o))
+            continue
+        dist = o["dist"]
+        if dist is None:
+            append(f"(({name}) {o['dir']})")
+        elif o["dist_chg"] is None:
+            append(f"(({name}) {dist:g} {o['dir']})")
+        else:
+            append(f"(({name}) {dist:g} {o['dir']} {o['dist_chg']:g} {o['dir_chg']:g})")
+    return " ".join(out) + ")"
 
 
 def _sense_body(d: dict[str, Any]) -> str:
