@@ -137,6 +137,7 @@ class Stadium:
         self.timing: dict[str, float] = dict.fromkeys(
             ("physics", "referee", "vision", "messages", "logs"), 0.0)
         self._kicked_off = False
+        self._step_flags = self.state.flags.copy()
         self._last_mode = self.state.play_mode
 
     # ---- connecting ---------------------------------------------------------------------
@@ -195,6 +196,7 @@ class Stadium:
             raise ConnectError("(error said_too_many_coaches)")
         client = Client("coach", side, -1, version, protocol)
         self.coaches[side] = client
+        self.audio.coach_listening[side] = True
         for text in init_msgs.coach_init_sequence(side_char(side), version, self.params,
                                                   self.player_params, self.types,
                                                   self._changed_players(side)):
@@ -525,6 +527,8 @@ class Stadium:
             self.rcg.write_cycle(s)
         t4 = perf_counter()
         self.game_stats.observe(s)
+        # sense_body reports this step's collisions, which the state bits lose at the reset
+        self._step_flags = s.flags.copy()
         ph.reset_state_flags()
         self._deliver_coach_messages()
         t5 = perf_counter()
@@ -562,7 +566,8 @@ class Stadium:
         out: dict[tuple[str, int], list[Any]] = {}
         v0 = perf_counter()
         listening = [i for i, c in self.players.items() if not c.silent and s.enabled[i]]
-        bodies = dict(zip(listening, sense_bodies(self.params, s, listening), strict=True))
+        bodies = dict(zip(listening, sense_bodies(self.params, s, listening, self._step_flags),
+                          strict=True))
         sees = self.vision.see_all() if listening else []
         vision_s = perf_counter() - v0
         for i, client in self.players.items():

@@ -130,3 +130,25 @@ def test_coach_say_goes_through_the_channel_with_the_servers_replies():
     st.step()
     assert any(m.startswith("(see_global ") for m in st.sensations()[("coach", LEFT)])
     assert RIGHT not in st.coaches
+
+
+def test_sense_body_reports_the_steps_collisions():
+    st = stadium(player_rand=0.0)
+    st.start()
+    st.state.pos[0] = (-10.0, 0.0)
+    st.state.pos[1] = (-10.2, 0.0)  # overlapping: sizes 0.3 + 0.3
+    st.step()
+    body = [m for m in st.sensations()[("player", 0)] if m.startswith("(sense_body")][-1]
+    assert "(collision (player))" in body
+    st.step()
+    body = [m for m in st.sensations()[("player", 0)] if m.startswith("(sense_body")][-1]
+    assert "(collision none)" in body
+
+
+def test_the_online_coach_hears_its_players():
+    st = stadium()
+    st.sensations()
+    st.player_command(0, "(say hello)")
+    st.step()
+    heard = [m for m in st.sensations()[("coach", LEFT)] if m.startswith("(hear")]
+    assert heard == ['(hear 0 (p "A" 1) "hello")']
