@@ -4,6 +4,9 @@ The simplest team that plays: it reads only its sensations (``see`` and the
 referee's ``hear``), never the world's state.  Each cycle a chaser
 
 * before kick-off and after a goal, walks to its 4-4-2 kick-off spot;
+* in the opponents' set plays (kick-off, kick-in, corner, goal and free
+  kicks), stands still while the ball is within 10 m, as the 9.15 m rule
+  wants, instead of running into the referee's push;
 * with the ball within kicking distance, kicks it at full power toward the
   opponent's goal if it sees the goal, else straight ahead;
 * with the ball in view, turns toward it if it is more than 10 degrees off,
@@ -27,6 +30,8 @@ from mpades.agent import Agent, AgentSetup, ThinkContext
 
 KICKABLE = 1.0  # a little under player_size + ball_size + kickable_margin of every type
 PLACE_MODES = frozenset({"before_kick_off", "goal_l", "goal_r", "half_time"})
+SET_PLAYS = ("kick_off_", "kick_in_", "corner_kick_", "goal_kick_", "free_kick_",
+             "indirect_free_kick_")
 
 _NUM = r"(-?[0-9.e+-]+)"
 _BALL = re.compile(rf"\(\(b\) {_NUM} {_NUM}")
@@ -75,12 +80,18 @@ class Chaser(Agent):
                 ctx.act("(turn 60)")
             return
         dist, direction = ball
+        if dist < 10.0 and self._theirs(self.mode):
+            return
         if dist < KICKABLE:
             ctx.act(f"(kick 100 {goal if goal is not None else 0})")
         elif abs(direction) > 10:
             ctx.act(f"(turn {direction})")
         else:
             ctx.act("(dash 100)" if self.stamina > 2500 else "(dash 30)")
+
+    def _theirs(self, mode: str) -> bool:
+        """Whether ``mode`` is a set play of the other side."""
+        return mode.startswith(SET_PLAYS) and mode[-1] != self.side
 
     def _referee(self, mode: str) -> None:
         if mode.startswith("goal_"):
