@@ -49,7 +49,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     a.add_argument("--out", help="report directory (default runs/<study>/report)")
     a.add_argument("--json", action="store_true", help="print the claim verdicts as JSON")
     a.add_argument("--check", action="store_true",
-                   help="exit with 1 unless every claim is reproduced")
+                   help="exit 0 if every claim is reproduced, 1 if one is not reproduced, "
+                        "3 if none fails but one is inconclusive (e.g. no data)")
     a.set_defaults(func=cmd_report)
 
 
@@ -58,16 +59,36 @@ def _study_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quick", action="store_true", help="the study's small [quick] variant")
 
 
-def _plan(args: argparse.Namespace) -> Any:
+#: ``report --check`` exit code when no claim fails but one is inconclusive.
+EXIT_INCONCLUSIVE = 3
+
+
+def _plan(args: argparse.Namespace, quick: bool | None = None) -> Any:
     from experiments.plan import expand
     from experiments.study import StudyError, load_study, resolve_study_path
     from mpades.config import ConfigError
 
     source = str(resolve_study_path(args.study))
     try:
-        return expand(load_study(source), quick=args.quick, source=source)
+        return expand(load_study(source), quick=args.quick if quick is None else quick,
+                      source=source)
     except (StudyError, ConfigError) as exc:
         raise UserError(str(exc)) from None
+
+
+def _other_variant_hint(args: argparse.Namespace, plan: Any, store: Any) -> str | None:
+    """A hint when the database holds runs of the other variant (quick or full) instead."""
+    if plan.study.quick is None:
+        return None
+    other = _plan(args, quick=not plan.quick)
+    mine = {r.run_key for r in plan.runs}
+    n = len(store.rows(r.run_key for r in other.runs if r.run_key not in mine))
+    if not n:
+        return None
+    flag = "drop --quick" if plan.quick else "add --quick"
+    variant = "full study" if other.quick is False else "--quick variant"
+    return (f"hint: the database holds {n} runs of the {variant} of {plan.study.name}; "
+            f"{flag} to report on them")
 
 
 def _default_dir(plan: Any) -> Path:
@@ -99,7 +120,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from experiments.pool import PoolError
     from experiments.ray_backend import RayUnavailable
     from experiments.store import StoreError
-    from experiments.sweep import run_sweep
+    from experiments.sweep import MetricNamesError, run_sweep
 
     if args.workers is not None and args.workers < 1:
         raise UserError(f"--workers must be >= 1, got {args.workers}")
@@ -114,7 +135,7 @@ def cmd_run(args: argparse.Namespace) -> int:
                             ray_address=args.ray_address, timeout_s=args.timeout,
                             retry_failed=not args.skip_failed,
                             progress=not args.no_progress and not args.json)
-    except (StoreError, RayUnavailable, PoolError) as exc:
+    except (StoreError, RayUnavailable, PoolError, MetricNamesError) as exc:
         raise UserError(str(exc)) from None
     if args.json:
         print(json.dumps(outcome.to_json(), indent=2, sort_keys=True))
@@ -130,9 +151,12 @@ def cmd_report(args: argparse.Namespace) -> int:
     plan = _plan(args)
     db = args.db or str(_default_dir(plan) / "results.sqlite")
     out = args.out or str(_default_dir(plan) / ("report-quick" if plan.quick else "report"))
+    hint = None
     try:
         with open_existing(db) as store:
             rows = store.rows(r.run_key for r in plan.runs)
+            if len(rows) < len(plan.runs):
+                hint = _other_variant_hint(args, plan, store)
     except StoreError as exc:
         raise UserError(str(exc)) from None
     from experiments.report import build_report, write_report  # SciPy, Matplotlib: only now
@@ -141,18 +165,24 @@ def cmd_report(args: argparse.Namespace) -> int:
     md = write_report(report, out, db)
     if args.json:
         print(json.dumps({"claims": report.claims_json(), "runs": report.counts,
-                          "report": str(md)}, indent=2, sort_keys=True))
+                          "report": str(md), "hint": hint}, indent=2, sort_keys=True))
     else:
         n = report.counts
         print(f"{plan.study.name}: {n['done']} done, {n['failed']} failed, "
               f"{n['missing']} missing of {n['planned']} runs -> {md}")
         for c in report.claims:
-            verdict = "reproduced" if c.reproduced else "NOT reproduced"
+            verdict = "NOT reproduced" if c.verdict == "not reproduced" else c.label
             value = "–" if c.value is None else f"{c.value:.4g}"
             print(f"  {c.spec.id}: {verdict}  ({c.statistic} = {value}, "
                   f"threshold {c.threshold:g})" + (f"  {c.note}" if c.note else ""))
     if n_missing := report.counts["missing"]:
         print(f"note: {n_missing} planned runs are not in {db} yet", file=sys.stderr)
-    if args.check and not all(c.reproduced for c in report.claims):
-        return 1
+    if hint:
+        print(hint, file=sys.stderr)
+    if args.check:
+        verdicts = {c.verdict for c in report.claims}
+        if "not reproduced" in verdicts:
+            return 1
+        if "inconclusive" in verdicts:
+            return EXIT_INCONCLUSIVE
     return 0

@@ -66,6 +66,6 @@ def execute(task_json: str) -> str:
     missing = missing_sources(metrics, task.get("sources", []))
     if missing:
         have = ", ".join(sorted(metrics)) or "nothing"
-        result.update(status=FAILED, error=(
+        result.update(status=FAILED, missing_metrics=missing, error=(
             f"metric {missing[0]!r} is not in the run's metrics (the world reports: {have})"))
     return encode(result)

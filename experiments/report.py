@@ -91,6 +91,8 @@ def build_report(plan: Plan, rows: list[dict[str, Any]]) -> Report:
                       key=lambda r: (r["condition"], r["seed"]))
     order = [c.name for c in plan.conditions]
     values: dict[str, dict[str, list[float]]] = {m: {c: [] for c in order} for m in study.metrics}
+    seeded: dict[str, dict[str, list[tuple[int, float]]]] = {
+        m: {c: [] for c in order} for m in study.metrics}
     problems: list[dict[str, Any]] = []
     series: dict[str, dict[str, list[np.ndarray]]] = {}
     windows: dict[str, int] = {}
@@ -99,7 +101,9 @@ def build_report(plan: Plan, rows: list[dict[str, Any]]) -> Report:
         metrics = row["metrics"] or {}
         for name, spec in study.metrics.items():
             try:
-                values[name][row["condition"]].append(reduce_metric(metrics, name, spec))
+                value = reduce_metric(metrics, name, spec)
+                values[name][row["condition"]].append(value)
+                seeded[name][row["condition"]].append((row["seed"], value))
             except MetricError as exc:
                 problems.append({"run_key": row["run_key"], "condition": row["condition"],
                                  "seed": row["seed"], "metric": name, "error": str(exc)})
@@ -120,7 +124,7 @@ def build_report(plan: Plan, rows: list[dict[str, Any]]) -> Report:
               "missing": len(plan.runs) - len(rows)}
     versions = sorted({r["version"] for r in rows})
     figures, figure_problems = build_figures(plan, done, CONFIDENCE)
-    return Report(plan, counts, values, tables, curves, evaluate_claims(plan, values),
+    return Report(plan, counts, values, tables, curves, evaluate_claims(plan, seeded),
                   failures, problems + figure_problems, versions, figures)
 
 
@@ -187,19 +191,23 @@ def render_markdown(report: Report, db: str) -> str:
         arrow = ">" if s.direction == "greater" else "<"
         margin = f" by > {s.margin:g}" if s.margin else ""
         each = f" for each {', '.join(s.for_each)}" if s.for_each else ""
-        verdict = "**reproduced**" if c.reproduced else "**not reproduced**"
+        verdict = f"**{c.label}**"
+        compared = f"`{_sel(s.a)}` {arrow} `{_sel(s.b)}`"
+        if s.c is not None:
+            compared = (f"(`{_sel(s.a)}` - `{_sel(s.b)}`) {arrow} "
+                        f"(`{_sel(s.c)}` - `{_sel(s.d)}`)")
         lines.append(f"| {s.id} | {verdict} | {s.test} | {c.statistic} | {_fmt(c.value)} | "
-                     f"{c.threshold:g} | {s.metric}: `{_sel(s.a)}` {arrow} `{_sel(s.b)}`"
-                     f"{margin}{each} |")
+                     f"{c.threshold:g} | {s.metric}: {compared}{margin}{each} |")
     lines.append("")
     for c in report.claims:
         text = " ".join(filter(None, [f"- **{c.spec.id}**", c.spec.text,
                                       f"— {c.note}" if c.note else ""]))
         lines.append(text)
         for case in c.cases:
+            did = f" minus `{case.c}` vs `{case.d}`" if case.c is not None else ""
             lines.append(f"  - `{case.a}` (n={case.n_a}, mean {_fmt(case.mean_a)}) vs "
-                         f"`{case.b}` (n={case.n_b}, mean {_fmt(case.mean_b)}): "
-                         f"{c.statistic} = {_fmt(case.value)}"
+                         f"`{case.b}` (n={case.n_b}, mean {_fmt(case.mean_b)})"
+                         f"{did}: {c.statistic} = {_fmt(case.value)}"
                          + "".join(f", {k} = {_fmt(v)}" for k, v in case.detail.items()))
     lines.append("")
     if report.study_figures:

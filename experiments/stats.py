@@ -1,4 +1,4 @@
-"""Statistics for reports: t confidence intervals, Welch's t-test, bootstrap CIs, curves.
+"""Statistics for reports: t CIs, Welch's and paired tests, bootstrap CIs, curves.
 
 Everything is deterministic: the bootstrap draws from a Generator seeded by
 the caller.  Degenerate samples (fewer than two values, or no variance) get
@@ -11,6 +11,7 @@ import math
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import stats
@@ -91,6 +92,72 @@ def bootstrap_difference(a: Sequence[float], b: Sequence[float], confidence: flo
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", stats.DegenerateDataWarning)
             res = stats.bootstrap((x, y), _mean_difference, n_resamples=resamples,
+                                  confidence_level=confidence, method=method, vectorized=True,
+                                  rng=np.random.default_rng(seed))
+        low, high = float(res.confidence_interval.low), float(res.confidence_interval.high)
+        if math.isfinite(low) and math.isfinite(high):
+            return low, high
+    return math.nan, math.nan
+
+
+def paired_greater(a: Sequence[float], b: Sequence[float], margin: float = 0.0,
+                   test: str = "paired_t") -> tuple[float, float]:
+    """One-sided paired test of ``a[i] - b[i] > margin``: ``(statistic, p)``.
+
+    ``test`` is ``paired_t`` (SciPy's ``ttest_rel``) or ``wilcoxon`` (the
+    signed-rank test).  Needs at least two pairs (else ``(nan, nan)``).  If
+    every difference is the same, it is known exactly: ``p`` is 0 if it
+    exceeds ``margin`` and 1 otherwise.
+    """
+    x = np.asarray(a, dtype=float)
+    y = np.asarray(b, dtype=float)
+    if x.size != y.size:
+        raise ValueError(f"paired samples differ in size: {x.size} and {y.size}")
+    d = x - y - margin
+    if d.size < 2:
+        return math.nan, math.nan
+    if np.ptp(d) == 0:
+        return (math.inf, 0.0) if d[0] > 0 else ((-math.inf if d[0] < 0 else 0.0), 1.0)
+    if test == "wilcoxon":
+        res = stats.wilcoxon(d, alternative="greater", zero_method="zsplit")
+    else:
+        res = stats.ttest_1samp(d, 0.0, alternative="greater")
+    return float(res.statistic), float(res.pvalue)
+
+
+def _did(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, axis: int = -1
+         ) -> np.ndarray:
+    return (np.mean(a, axis=axis) - np.mean(b, axis=axis)
+            - (np.mean(c, axis=axis) - np.mean(d, axis=axis)))
+
+
+def bootstrap_did(samples: Sequence[Sequence[float]], confidence: float = 0.95,
+                  resamples: int = 9999, seed: int = 0, paired: bool = False
+                  ) -> tuple[float, float]:
+    """A ``confidence`` bootstrap CI (BCa) of ``(mean a - mean b) - (mean c - mean d)``.
+
+    ``samples`` is ``[a, b, c, d]``.  With ``paired`` (the four share seeds,
+    aligned by index) seeds are resampled together, otherwise each sample on
+    its own.  Needs at least two values in each (else ``(nan, nan)``); with
+    no variation at all the interval is the exact value.
+    """
+    xs = [np.asarray(s, dtype=float) for s in samples]
+    if len(xs) != 4:
+        raise ValueError(f"a difference of differences needs 4 samples, got {len(xs)}")
+    if min(x.size for x in xs) < 2:
+        return math.nan, math.nan
+    if paired:
+        data: tuple[np.ndarray, ...] = (xs[0] - xs[1] - xs[2] + xs[3],)
+        statistic: Any = np.mean
+    else:
+        data, statistic = tuple(xs), _did
+    if all(np.ptp(x) == 0 for x in data):
+        value = float(statistic(*data))
+        return value, value
+    for method in ("BCa", "percentile"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", stats.DegenerateDataWarning)
+            res = stats.bootstrap(data, statistic, n_resamples=resamples,
                                   confidence_level=confidence, method=method, vectorized=True,
                                   rng=np.random.default_rng(seed))
         low, high = float(res.confidence_interval.low), float(res.confidence_interval.high)

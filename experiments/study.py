@@ -25,7 +25,8 @@ each run, the claims to test and a ``quick`` variant for CI::
     a = "thinking=fast"               # or a table: { thinking = "fast" }
     b = "thinking=slow"
     direction = "greater"             # mean(a) > mean(b)
-    test = "welch"                    # welch (alpha) | bootstrap (confidence)
+    test = "welch"                    # welch | paired_t | wilcoxon (alpha) | bootstrap
+                                      # (confidence; with c, d: (a - b) - (c - d) > margin)
 
     [[figures]]                       # optional: a learning-curve figure of chosen
     id = "speed"                      # conditions, written as figure_speed.png
@@ -112,8 +113,12 @@ class ClaimSpec(BaseModel):
     ``direction = "greater"`` claims ``mean(a) - mean(b) > margin``;
     ``"less"`` claims ``mean(b) - mean(a) > margin``.  The Welch test is a
     one-sided Welch's t-test of that difference (reproduced if ``p < alpha``);
+    ``paired_t`` and ``wilcoxon`` test the per-seed differences of conditions
+    that share seeds (paired t-test, Wilcoxon signed-rank; ``p < alpha``);
     the bootstrap test computes a ``confidence`` bootstrap interval of the
-    difference (reproduced if its lower end is above ``margin``).  With
+    difference (reproduced if its lower end is above ``margin``).  With ``c``
+    and ``d`` (bootstrap only) the claim is a difference of differences:
+    ``(a - b) - (c - d) > margin`` (``"less"``: ``(b - a) - (d - c)``).  With
     ``for_each``, the claim is tested within every level combination of the
     named factors and is reproduced only if it holds in every one.
     """
@@ -124,9 +129,12 @@ class ClaimSpec(BaseModel):
     metric: str
     a: Selector
     b: Selector
+    c: Selector | None = Field(None, description="difference of differences: (a - b) - (c - d)")
+    d: Selector | None = None
     direction: Literal["greater", "less"] = "greater"
-    test: Literal["welch", "bootstrap"] = "welch"
-    alpha: float | None = Field(None, gt=0, lt=1, description="welch: the significance level")
+    test: Literal["welch", "paired_t", "wilcoxon", "bootstrap"] = "welch"
+    alpha: float | None = Field(None, gt=0, lt=1,
+                                description="welch, paired_t, wilcoxon: the significance level")
     confidence: float | None = Field(None, gt=0, lt=1, description="bootstrap: the CI level")
     margin: float = Field(0.0, description="the difference the claim must exceed")
     resamples: int = Field(9999, ge=100, description="bootstrap: the number of resamples")
@@ -134,16 +142,23 @@ class ClaimSpec(BaseModel):
 
     @model_validator(mode="after")
     def _options_match_test(self) -> ClaimSpec:
-        if self.test == "welch" and self.confidence is not None:
-            raise ValueError("'confidence' applies to test = \"bootstrap\"; welch uses 'alpha'")
+        if self.test != "bootstrap" and self.confidence is not None:
+            raise ValueError(f"'confidence' applies to test = \"bootstrap\"; {self.test} uses "
+                             "'alpha'")
         if self.test == "bootstrap" and self.alpha is not None:
-            raise ValueError("'alpha' applies to test = \"welch\"; bootstrap uses 'confidence'")
+            raise ValueError("'alpha' applies to test = \"welch\", \"paired_t\" or "
+                             "\"wilcoxon\"; bootstrap uses 'confidence'")
+        if (self.c is None) != (self.d is None):
+            raise ValueError("a difference of differences needs both 'c' and 'd'")
+        if self.c is not None and self.test != "bootstrap":
+            raise ValueError("a difference of differences (c, d) is tested with "
+                             "test = \"bootstrap\"")
         return self
 
     @property
     def threshold(self) -> float:
         """The number the statistic is compared with: alpha (welch) or margin (bootstrap)."""
-        if self.test == "welch":
+        if self.test != "bootstrap":
             return 0.05 if self.alpha is None else self.alpha
         return self.margin
 
@@ -255,7 +270,9 @@ class Study(BaseModel):
                     f"{where}.metric: unknown metric {claim.metric!r} "
                     f"(the study has: {', '.join(self.metrics)})"
                 )
-            for side in ("a", "b"):
+            for side in ("a", "b", "c", "d"):
+                if getattr(claim, side) is None:
+                    continue
                 sel = parse_selector(getattr(claim, side), self.factors, f"{where}.{side}")
                 fixed = set(sel) | set(claim.for_each)
                 missing = [f for f in self.factors if f not in fixed]

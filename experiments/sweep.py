@@ -33,6 +33,14 @@ from experiments.study import figure_sources
 Backend = Literal["local", "ray"]
 
 
+class MetricNamesError(ValueError):
+    """The first finished run lacks a metric the study reads: a misspelt name, most likely.
+
+    The sweep stops at once (the run is recorded as failed); ``str()`` names
+    the study metric, its source and what the world reports.
+    """
+
+
 @dataclass
 class SweepOutcome:
     """What a sweep did: runs planned, skipped (already recorded), done and failed now."""
@@ -92,6 +100,9 @@ def run_sweep(
                      | set(figure_sources(study)))
     timeout = timeout_s if timeout_s is not None else study.timeout_s
     console = console or Console(stderr=True)
+    readers = {source_of(n, m): f"metrics.{n}" for n, m in study.metrics.items()}
+    readers.update({f.metric: f"figures.{f.id}" for f in study.figures
+                    if f.metric not in readers})
     with SweepLock(db), ResultStore(db) as store:
         recorded = store.statuses()
         skip = {DONE} if retry_failed else {DONE, "failed"}
@@ -110,9 +121,19 @@ def run_sweep(
             pool = LocalPool(min(workers or default_workers(), len(todo)), timeout)
         with _progress(console, progress) as bar, pool:
             task_id = bar.add_task(study.name, total=len(todo), failed=0)
+            checked = False  # metric names, against the first run that reported metrics
             for result in pool.run(tasks):
                 planned = by_key[result["run_key"]]
                 store.record(study.name, planned.condition, planned.seed, planned.config, result)
+                if not checked and result.get("metrics") is not None:
+                    checked = True
+                    missing = result.get("missing_metrics") or []
+                    if missing:
+                        have = ", ".join(sorted(result["metrics"])) or "nothing"
+                        raise MetricNamesError(
+                            f"study {study.name}: {readers.get(missing[0], 'the study')} reads "
+                            f"{missing[0]!r}, which the first finished run does not report "
+                            f"(it reports: {have}); sweep stopped after 1 of {len(todo)} runs")
                 if result["status"] == DONE:
                     outcome.done += 1
                 else:

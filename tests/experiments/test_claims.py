@@ -35,8 +35,10 @@ def _claim(**fields: object) -> dict:
 
 
 def _evaluate(values: dict[str, list[float]], quick: bool = False, **fields: object):
+    """Evaluate a claim; the i-th value of every condition is seed i's."""
     plan = study_plan(STUDY, use_quick=quick, claims=[_claim(**fields)])
-    return evaluate_claim(plan, plan.study.claims[0], {"score": values})
+    seeded = {c: list(enumerate(v)) for c, v in values.items()}
+    return evaluate_claim(plan, plan.study.claims[0], {"score": seeded})
 
 
 def _values(shift2: float = 2.0, seed: int = 5) -> dict[str, list[float]]:
@@ -94,16 +96,64 @@ def test_bootstrap_claim_compares_the_ci_low_end_with_the_margin() -> None:
     assert _evaluate(values, test="bootstrap", resamples=2000).value == res.value
 
 
-def test_too_few_runs_is_not_reproduced_with_a_reason() -> None:
+def test_too_few_runs_is_inconclusive_with_a_reason() -> None:
     values = _values()
     values[A1] = values[A1][:1]
     res = _evaluate(values)
-    assert not res.reproduced and res.value is None
+    assert res.verdict == "inconclusive" and res.value is None and not res.reproduced
     assert "needs at least 2 finished runs per condition" in res.note
 
 
-def test_a_partially_planned_claim_is_not_reproduced() -> None:
+def test_too_few_runs_in_one_case_and_a_failure_in_another_is_not_reproduced() -> None:
+    values = _values(shift2=0.0)
+    values[A1] = values[A1][:1]
+    assert _evaluate(values).verdict == "not reproduced"
+
+
+def test_a_claim_with_no_data_is_inconclusive_no_data() -> None:
+    res = _evaluate({})
+    assert (res.verdict, res.label) == ("inconclusive", "inconclusive: no data")
+    assert res.to_json()["verdict"] == "inconclusive" and res.to_json()["reproduced"] is False
+
+
+def test_a_partially_planned_claim_is_inconclusive() -> None:
     res = _evaluate(_values(), quick=True)
-    assert not res.reproduced
+    assert res.verdict == "inconclusive"
     assert res.note == "tested in 1 of 2 cases (the rest are not in this plan)"
     assert res.cases[0].reproduced
+
+
+def _paired_values(noise: float = 3.0, gain: float = 0.5, seed: int = 2) -> dict:
+    """Seeds that differ a lot between each other, a small gain within each seed."""
+    rng = np.random.default_rng(seed)
+    base1, base2 = rng.normal(0, noise, 10), rng.normal(0, noise, 10)
+    return {B1: list(base1), A1: list(base1 + gain + rng.normal(0, 0.1, 10)),
+            B2: list(base2), A2: list(base2 + gain + rng.normal(0, 0.1, 10))}
+
+
+@pytest.mark.parametrize("test", ["paired_t", "wilcoxon"])
+def test_paired_tests_see_a_gain_that_seed_variance_hides_from_welch(test: str) -> None:
+    values = _paired_values()
+    assert _evaluate(values).verdict == "not reproduced"  # Welch: lost in the noise
+    res = _evaluate(values, test=test)
+    assert res.verdict == "reproduced" and res.statistic == f"{test}_p"
+    assert res.cases[0].detail["pairs"] == 10
+    assert _evaluate(_paired_values(gain=-0.5), test=test).verdict == "not reproduced"
+
+
+def test_paired_t_agrees_with_scipy() -> None:
+    from scipy import stats
+
+    values = _paired_values(gain=0.05)
+    res = _evaluate(values, test="paired_t")
+    expected = stats.ttest_rel(values[A1], values[B1], alternative="greater").pvalue
+    assert res.cases[0].value == pytest.approx(expected)
+
+
+def test_paired_tests_need_shared_seeds() -> None:
+    plan = study_plan(STUDY, claims=[_claim(test="paired_t")])
+    values = {c: [(s, float(s)) for s in range(3)] for c in (B1, B2)}
+    values.update({c: [(s, float(s)) for s in range(10, 13)] for c in (A1, A2)})
+    res = evaluate_claim(plan, plan.study.claims[0], {"score": values})
+    assert res.verdict == "inconclusive"
+    assert "needs at least 2 seeds finished in both conditions" in res.note

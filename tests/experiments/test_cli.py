@@ -107,7 +107,7 @@ def test_a_report_shows_failed_runs_with_their_traceback(tmp_path: Path,
                  str(out), env=env)
     assert rep.returncode == 0, rep.stderr
     assert "3 done, 3 failed, 0 missing of 6 runs" in rep.stdout
-    assert "faster: NOT reproduced" in rep.stdout
+    assert "faster: inconclusive" in rep.stdout  # the failed runs leave too little data
     assert "needs at least 2 finished runs per condition" in rep.stdout
     md = (out / "report.md").read_text()
     failed = md.split("## Failed runs")[1]
@@ -116,4 +116,48 @@ def test_a_report_shows_failed_runs_with_their_traceback(tmp_path: Path,
     assert "<details><summary>traceback of learner=slow seed 0</summary>" in failed
     check = mpades("experiment", "report", str(study), "--quick", "--db", str(db), "--out",
                    str(out), "--check", env=env)
-    assert check.returncode == 1
+    assert check.returncode == 3
+
+
+def test_a_misspelt_metric_stops_the_sweep_after_the_first_run_with_exit_2(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    env = install_test_domain(monkeypatch)
+    study = write_study(tmp_path, EPISODES_STUDY.replace('source = "score.episodes"',
+                                                         'source = "score.episodez"'))
+    db = tmp_path / "r.sqlite"
+    run = mpades("experiment", "run", str(study), "--db", str(db), "--workers", "1",
+                 "--no-progress", env=env)
+    assert run.returncode == 2, run.stderr
+    assert run.stderr.strip().splitlines()[-1] == (
+        "mpades experiment: error: study episodes: metrics.episodes reads 'score.episodez', "
+        "which the first finished run does not report (it reports: moves, score, steps); "
+        "sweep stopped after 1 of 12 runs")
+    from experiments.store import ResultStore
+
+    with ResultStore(db) as store:
+        assert [r["status"] for r in store.rows()] == ["failed"]
+
+
+def test_a_report_without_data_is_inconclusive_and_hints_at_the_other_variant(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    env = install_test_domain(monkeypatch)
+    # a quick variant with shorter runs: its runs are not the full study's
+    study = write_study(tmp_path, EPISODES_STUDY + "set = { end_time = 600 }\n")
+    db = tmp_path / "r.sqlite"
+    run = mpades("experiment", "run", str(study), "--quick", "--db", str(db), "--no-progress",
+                 env=env)
+    assert run.returncode == 0, run.stderr
+    rep = mpades("experiment", "report", str(study), "--db", str(db), "--out",
+                 str(tmp_path / "rep"), "--check", "--json", env=env)
+    assert rep.returncode == 3, rep.stderr
+    data = json.loads(rep.stdout)
+    (claim,) = data["claims"]
+    assert (claim["verdict"], claim["label"]) == ("inconclusive", "inconclusive: no data")
+    assert data["hint"] == ("hint: the database holds 6 runs of the --quick variant of "
+                            "episodes; add --quick to report on them")
+    assert data["hint"] in rep.stderr
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert "| faster | **inconclusive: no data** |" in md
+    quick = mpades("experiment", "report", str(study), "--quick", "--db", str(db), "--out",
+                   str(tmp_path / "rq"), "--check", env=env)
+    assert quick.returncode == 0 and "faster: reproduced" in quick.stdout

@@ -18,7 +18,7 @@ from experiments.plan import expand
 from experiments.report import MAX_ALL_CONDITIONS, build_report, write_report
 from experiments.store import ResultStore
 from experiments.study import StudyError, parse_study
-from experiments.sweep import run_sweep
+from experiments.sweep import MetricNamesError, run_sweep
 
 from .helpers import ROOT, cli_env, mpades, study_plan, write_study
 
@@ -260,8 +260,9 @@ def test_a_run_without_a_figures_series_fails_and_a_report_names_the_problem(
     data["quick"] = {"seeds": [0], "levels": {"learner": ["fast"], "noise": ["low"]}}
     plan = expand(parse_study(data, "figs"), quick=True)
     db = tmp_path / "r.sqlite"
-    assert run_sweep(plan, db, workers=1, progress=False).failed == 1
-    with ResultStore(db) as store:
+    with pytest.raises(MetricNamesError, match="figures.f reads 'nope', which the first"):
+        run_sweep(plan, db, workers=1, progress=False)
+    with ResultStore(db) as store:  # the run that showed it is recorded, failed
         (row,) = store.rows()
     assert row["error"].startswith("metric 'nope' is not in the run's metrics")
 

@@ -91,7 +91,8 @@ def _claim(**fields: object) -> list[dict]:
     ({"for_each": ["speed"]}, "(C1).for_each: unknown factor 'speed' (factors: period)"),
     ({"test": "bootstrap", "alpha": 0.01}, "'alpha' applies to test = \"welch\""),
     ({"confidence": 0.9}, "'confidence' applies to test = \"bootstrap\""),
-    ({"test": "anova"}, "claims[0].test: Input should be 'welch' or 'bootstrap'"),
+    ({"test": "anova"},
+     "claims[0].test: Input should be 'welch', 'paired_t', 'wilcoxon' or 'bootstrap'"),
 ])
 def test_bad_claims_are_named(claim: dict, needle: str) -> None:
     assert needle in _error(claims=_claim(**claim))
