@@ -58,6 +58,9 @@ def execute(task_json: str) -> str:
         return encode(result)
     wall_s = time.perf_counter() - start
     metrics = summary.pop("metrics", {})
+    reported = {a: m for a, m in (summary.get("agent_metrics") or {}).items() if m}
+    if reported and "agents" not in metrics:  # a study reads agents.<agent>.<name>
+        metrics["agents"] = reported
     result = {
         "run_key": key, "status": DONE, "error": None, "traceback": None,
         "digest": summary.get("digest"), "metrics": metrics, "summary": summary,

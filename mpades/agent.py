@@ -17,12 +17,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from mpades.canonical import NotJSONError, to_json
 from mpades.world import SimTime
+
+if TYPE_CHECKING:
+    from pydantic import BaseModel
 
 
 def action_error(actions: list[Any]) -> str:
@@ -51,7 +54,8 @@ class AgentSetup:
 class ThinkContext:
     """The agent's view of one think cycle.  One object is reused for every cycle."""
 
-    __slots__ = ("agent", "now", "woken", "rng", "actions", "wakes", "spent", "fixed", "_used")
+    __slots__ = ("agent", "now", "woken", "rng", "actions", "wakes", "spent", "fixed", "_used",
+                 "metrics")
 
     def __init__(
         self, agent: str, rng: np.random.Generator, used: Callable[[], int] | None, fixed: int = 0
@@ -67,6 +71,7 @@ class ThinkContext:
         # the hottest call of a cheap agent free of a second method call.
         self.fixed = fixed
         self._used = used
+        self.metrics: dict[str, Any] = {}
 
     def act(self, raw: Any) -> None:
         """Send an action, stamped at ``now + used()``."""
@@ -91,9 +96,35 @@ class ThinkContext:
         """Think ticks used so far in this cycle."""
         return self.fixed + self.spent if self._used is None else self._used()
 
+    def metric(self, name: str, value: Any) -> None:
+        """Report the agent's metric ``name`` (JSON data; numpy is converted).
+
+        The last value reported under each name is the agent's result: it lands
+        in ``summary.json`` under ``agent_metrics.<agent>.<name>`` on every host,
+        and a study reads it as ``agents.<agent>.<name>``.
+        """
+        if not isinstance(name, str) or not name:
+            raise TypeError(f"ctx.metric() needs a non-empty str name, got {name!r}")
+        self.metrics[name] = to_json(value, f"ctx.metric({name!r})")
+
 
 class Agent:
-    """Base class of agents.  Override :meth:`think`; :meth:`setup` is optional."""
+    """Base class of agents.  Override :meth:`think`; :meth:`setup` is optional.
+
+    An agent is built as ``Agent(**params)`` from its config entry's
+    ``params``, which it also finds in ``setup(ctx).params``.  It may declare
+    ``Params``, a pydantic model of them: configs are then validated against
+    it before anything runs (every error named, as for worlds), and the
+    agent gets the validated values (defaults filled in, as JSON data) on
+    every host.  A ``Path``-typed field given a relative path is resolved
+    relative to the config file.
+
+    ``think`` sends actions with ``ctx.act`` and returns ``None`` (a returned
+    value is ignored, with a warning); ``ctx.metric(name, value)`` reports a
+    result of the agent.
+    """
+
+    Params: ClassVar[type[BaseModel] | None] = None
 
     def setup(self, ctx: AgentSetup) -> None:
         """Called once before the first think cycle."""

@@ -119,6 +119,9 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"({summary['sim_time'] * summary['tick_seconds']:.2f} s simulated)  "
           f"wall {summary['wall_s']:.3f} s  stopped by {summary['stopped_by']}")
     print(f"metrics  {json.dumps(_abbreviated(summary['metrics']), sort_keys=True)}")
+    reported = {a: m for a, m in summary["agent_metrics"].items() if m}
+    if reported:
+        print(f"agents   {json.dumps(_abbreviated(reported), sort_keys=True)}")
     if summary["lost"]:
         for agent, reason in summary["lost"].items():
             print(f"lost     {agent}: {reason}")

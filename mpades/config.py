@@ -281,13 +281,70 @@ def parse_config(data: dict[str, Any], source: str = "<config>") -> RunConfig:
         raise _config_error(source, exc, model=RunConfig) from None
 
 
+def _is_path_type(annotation: Any) -> bool:
+    import typing
+    from pathlib import PurePath
+
+    if isinstance(annotation, type) and issubclass(annotation, PurePath):
+        return True
+    return any(_is_path_type(a) for a in typing.get_args(annotation))
+
+
+def _resolve_paths(model: Any, params: Any, base_dir: Path) -> Any:
+    """``params`` with each relative path given for a ``Path`` field of ``model`` made
+    relative to ``base_dir`` instead of the working directory."""
+    fields = getattr(model, "model_fields", None)
+    if not fields or not isinstance(params, dict):
+        return params
+    out = dict(params)
+    for name, field in fields.items():
+        value = out.get(name)
+        if not _is_path_type(field.annotation):
+            continue
+        if isinstance(value, str) and value and not Path(value).is_absolute():
+            out[name] = str(base_dir / value)
+        elif isinstance(value, list):
+            out[name] = [str(base_dir / v) if isinstance(v, str) and v and
+                         not Path(v).is_absolute() else v for v in value]
+    return out
+
+
+def resolve_file_params(data: dict[str, Any], base_dir: Path) -> dict[str, Any]:
+    """A raw run config whose file parameters are relative to ``base_dir`` (the config's
+    directory): every relative path given for a ``Path``-typed field of the world's or
+    an agent's ``Params``.  Anything that cannot be resolved yet is left for
+    validation to report."""
+    try:
+        world_cls = load_domain(str(data.get("domain", "")))
+    except (PluginError, TypeError, ValueError):
+        return data
+    out = dict(data)
+    if "world" in out:
+        out["world"] = _resolve_paths(getattr(world_cls, "Params", None), out["world"], base_dir)
+    agents = out.get("agents")
+    if isinstance(agents, list):
+        resolved = []
+        for i, spec in enumerate(agents):
+            if isinstance(spec, dict) and "params" in spec and spec.get("type"):
+                try:
+                    cls = resolve_agent_type(world_cls, AgentSpec.model_construct(
+                        type=str(spec["type"])), f"agents[{i}]")
+                except ConfigError:
+                    cls = None
+                spec = {**spec, "params": _resolve_paths(getattr(cls, "Params", None),
+                                                         spec["params"], base_dir)}
+            resolved.append(spec)
+        out["agents"] = resolved
+    return out
+
+
 def load_config(path: str | Path) -> RunConfig:
-    """Read and validate a TOML run config."""
+    """Read and validate a TOML run config; file parameters resolve relative to it."""
     try:
         data = read_toml(path)
     except TomlError as exc:
         raise ConfigError(f"config error: {path}: {exc}") from None
-    return parse_config(data, str(path))
+    return parse_config(resolve_file_params(data, Path(path).resolve().parent), str(path))
 
 
 def resolve_world(config: RunConfig, source: str = "<config>") -> tuple[type, dict[str, Any]]:
@@ -304,6 +361,20 @@ def resolve_world(config: RunConfig, source: str = "<config>") -> tuple[type, di
     except ValidationError as exc:
         raise _config_error(source, exc, "world", params_model) from None
     return world_cls, params.model_dump()
+
+
+def agent_params(agent_cls: type, params: dict[str, Any], where: str) -> dict[str, Any]:
+    """``params`` validated by the agent's ``Params`` model (if it declares one), as
+    JSON data: what the agent is built with and sees in ``setup(ctx).params``, on
+    every host.  Raises :class:`ConfigError` naming each bad field."""
+    model = getattr(agent_cls, "Params", None)
+    if model is None:
+        return dict(params)
+    try:
+        return model.model_validate(params).model_dump(mode="json")
+    except ValidationError as exc:
+        errors = validation_errors(exc, f"{where}.params", model)
+        raise ConfigError(format_errors(errors), errors) from None
 
 
 def resolve_agent_type(world_cls: type, spec: AgentSpec, where: str) -> type:

@@ -518,6 +518,11 @@ class Engine:
 
     # ---- results ------------------------------------------------------------------
 
+    def agent_metrics(self) -> dict[str, dict[str, Any]]:
+        """What each agent reported with ``ctx.metric`` (the last value per name), in
+        agent order; the same on every host."""
+        return {rt.name: dict(rt.ctx.metrics) for rt in self._rts}
+
     def think_stats(self) -> dict[str, dict[str, Any]]:
         """Per-agent think-time statistics (ticks and seconds), in agent order."""
         from mpades.profile import stats_from_histogram

@@ -21,7 +21,14 @@ from typing import Any
 
 import mpades
 from mpades.canonical import Recorder, to_json
-from mpades.config import ConfigError, RunConfig, ThinkSpec, resolve_agent_type, resolve_world
+from mpades.config import (
+    ConfigError,
+    RunConfig,
+    ThinkSpec,
+    agent_params,
+    resolve_agent_type,
+    resolve_world,
+)
 from mpades.engine import AgentEntry, Engine
 from mpades.hosts import HostOptions
 from mpades.think import DeclaredClock, MeasuredClock, ReplayClock, ThinkClock
@@ -74,6 +81,8 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
         try:
             host = spec.host or config.hosts.kind
             agent_cls = None if spec.command else resolve_agent_type(world_cls, spec, where)
+            params = (dict(spec.params) if agent_cls is None
+                      else agent_params(agent_cls, spec.params, where))
             think = spec.think or config.think
             for name in spec.names():
                 agent = None
@@ -82,7 +91,7 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
                         raise ConfigError(f"{where}.command: a command agent needs host = "
                                           "'subprocess'")
                     try:
-                        agent = agent_cls(**spec.params)
+                        agent = agent_cls(**params)
                     except (TypeError, ValueError) as exc:  # bad or unknown params
                         raise ConfigError(f"{where}.params: {exc}") from None
                 group = spec.group
@@ -91,14 +100,14 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
                     dealt += 1
                 clock = _clock(think, name, world.tick_seconds, where, replays)
                 entries.append(AgentEntry(
-                    name, agent, clock, spec.role or spec.name, spec.params, spec.pending,
+                    name, agent, clock, spec.role or spec.name, params, spec.pending,
                     host=host, group=group,
                     agent_class=(f"{agent_cls.__module__}:{agent_cls.__qualname__}"
                                  if agent_cls is not None else None),
                     command=list(spec.command) if spec.command else None,
                 ))
         except ConfigError as exc:
-            raise ConfigError(f"config error: {source}: {exc}") from None
+            raise ConfigError(f"config error: {source}: {exc}", exc.errors) from None
     return Prepared(config, world, entries)
 
 
@@ -328,13 +337,14 @@ def _run_set_up(config: RunConfig, prepared: Prepared, engine: Engine,
         metrics=metrics,
         think=think,
         lost=stats.lost,
+        agent_metrics=engine.agent_metrics(),
     )
     scales = {a.name: a.clock.cpu_scale for a in prepared.agents if a.clock.mode == "measured"}
     summary["notes"] = run_notes(summary, scales)
     if writer is not None:
         writer.footer({k: summary[k] for k in (
             "status", "digest", "events", "sim_time", "stopped_by", "metrics", "think", "lost",
-            "notes")})
+            "agent_metrics", "notes")})
     if stage is not None:
         _write_json(stage.path / SUMMARY_FILE, summary)
         stage.commit()

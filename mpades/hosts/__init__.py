@@ -57,10 +57,12 @@ class Host(Protocol):
 
 
 def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes: list[int],
-                 cpu_ns: int, spent: int, returned: Any = None) -> None:
+                 cpu_ns: int, spent: int, returned: Any = None,
+                 metrics: dict[str, Any] | None = None) -> None:
     """Convert a remote cycle's raw amounts to ticks with ``rt``'s clock and store them.
 
-    ``returned`` is the type name of a non-None value ``think`` returned (if any).
+    ``returned`` is the type name of a non-None value ``think`` returned (if
+    any); ``metrics`` the agent metrics the cycle reported (``ctx.metric``).
     """
     clock = rt.clock
     if isinstance(clock, ReplayClock):
@@ -76,6 +78,8 @@ def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes:
     rt.c_ready = True
     if isinstance(returned, str) and rt.returned is None:
         rt.returned = returned
+    if metrics:
+        rt.ctx.metrics.update(metrics)
 
 
 def store_error(rt: AgentState, reason: str, traceback: Any = None) -> None:

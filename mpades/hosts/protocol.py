@@ -155,4 +155,8 @@ def validate_done(msg: dict[str, Any]) -> list[tuple[int, int, Any]]:
     if not (_bounded_int(msg["cpu_ns"], MAX_CPU_NS) and _bounded_int(msg["spent"], MAX_TICK_FIELD)):
         raise ProtocolError(f"done.cpu_ns (<= {MAX_CPU_NS}) and done.spent (<= {MAX_TICK_FIELD}) "
                             "must be non-negative ints")
+    metrics = msg.get("metrics")
+    if metrics is not None and not (isinstance(metrics, dict)
+                                    and all(isinstance(k, str) and k for k in metrics)):
+        raise ProtocolError("done.metrics must be an object of named metrics")
     return out

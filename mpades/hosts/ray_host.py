@@ -170,7 +170,8 @@ class RayHost:
             self._kill(key, f"protocol error: {exc}")
             store_error(rt, self.dead[key])
             return
-        store_result(rt, actions, msg["wakes"], msg["cpu_ns"], msg["spent"], msg.get("returned"))
+        store_result(rt, actions, msg["wakes"], msg["cpu_ns"], msg["spent"], msg.get("returned"),
+                     msg.get("metrics"))
 
     def close(self) -> None:
         """Kill the actors; shut Ray down if this host started it."""

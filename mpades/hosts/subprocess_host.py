@@ -178,7 +178,7 @@ class SubprocessHost:
             store_error(rt, str(msg["message"]), msg.get("traceback"))
         else:
             store_result(rt, msg["_actions"], msg["wakes"], msg["cpu_ns"], msg["spent"],
-                         msg.get("returned"))
+                         msg.get("returned"), msg.get("metrics"))
 
     # ---- plumbing ------------------------------------------------------------
 

@@ -85,6 +85,7 @@ class AgentGroup:
         ctx.raw_actions = []
         ctx.wakes = []
         ctx.spent = 0
+        ctx.metrics = {}  # this cycle's metrics travel with its result
         clock = self.clocks[name]
         clock.begin()
         ctx.t0 = time.thread_time_ns()
@@ -104,6 +105,8 @@ class AgentGroup:
                 "wakes": [int(w) for w in ctx.wakes], "cpu_ns": cpu, "spent": ctx.spent}
         if ret is not None:
             done["returned"] = type(ret).__name__
+        if ctx.metrics:
+            done["metrics"] = ctx.metrics
         return done
 
 

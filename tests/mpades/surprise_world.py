@@ -9,10 +9,11 @@ agent processes and Ray actors.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from mpades.agent import Agent, ThinkContext
 from mpades.world import ActionError, NotSetUpError, WorldModel
@@ -120,3 +121,33 @@ class BuggyMover(Agent):
         if self.cycles == 2:
             raise RuntimeError("agent bug")
         return 1
+
+
+class CounterParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    step: int = Field(1, ge=1)
+    label: str = "counter"
+    notes: Path | None = None  # a file parameter: relative to the config file
+
+
+class Counter(Agent):
+    """Moves +1 each cycle and reports metrics: its cycles, its label, its notes' length."""
+
+    Params = CounterParams
+
+    def __init__(self, step: int = 1, label: str = "counter", notes: str | None = None) -> None:
+        self.step, self.label = step, label
+        self.notes = Path(notes).read_text() if notes else ""
+        self.cycles = 0
+
+    def setup(self, ctx: Any) -> None:
+        super().setup(ctx)
+        self.given = dict(ctx.params)
+
+    def think(self, ctx: ThinkContext, sensation: Any) -> None:
+        self.cycles += self.step
+        ctx.act(1)
+        ctx.metric("cycles", np.int64(self.cycles))
+        ctx.metric("label", self.label)
+        ctx.metric("notes_chars", len(self.notes))
+        ctx.metric("given", self.given)
