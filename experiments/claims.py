@@ -211,16 +211,19 @@ def evaluate_claim(plan: Plan, spec: ClaimSpec, values: Values) -> ClaimResult:
     else:
         value = max(finite)  # the least significant case
     failing = [c for c in cases if c.enough_data and not c.reproduced]
+    def where(c: CaseResult) -> str:
+        return f"{c.a} vs {c.b}" if c.c is None else f"({c.a} - {c.b}) - ({c.c} - {c.d})"
+
     short = [c for c in cases if not c.enough_data]
     if failing:
         verdict = NOT_REPRODUCED
-        note = "; ".join(f"{c.a} vs {c.b}: {c.note}" for c in failing)
+        note = "; ".join(f"{where(c)}: {c.note}" for c in failing)
     elif short:
         verdict = INCONCLUSIVE
         if all(c.note.startswith("no data") for c in short) and len(short) == len(cases):
             note = "no data: none of its runs are recorded"
         else:
-            note = "; ".join(f"{c.a} vs {c.b}: {c.note}" for c in short)
+            note = "; ".join(f"{where(c)}: {c.note}" for c in short)
     elif len(cases) < expected:
         verdict = INCONCLUSIVE
         note = f"tested in {len(cases)} of {expected} cases (the rest are not in this plan)"
