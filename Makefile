@@ -3,19 +3,25 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv test demo demo-kernel bench lint clean
+.PHONY: venv test docs demo demo-kernel bench lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,ray,rl]'
+	$(BIN)/python -m pip install --quiet -e '.[test,ray,rl,docs]'
 	touch $(STAMP)
 
 venv: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check mpades domains coach experiments tests examples
+	$(MAKE) --no-print-directory docs
 	$(BIN)/python -m pytest
+
+# The API reference from the docstrings (Sphinx autodoc): any warning fails the build.
+docs: $(STAMP)
+	$(BIN)/sphinx-build -E -W --keep-going -q -b html docs/api build/docs
+	@echo "API reference: build/docs/index.html"
 
 # The main job: study S1 (coaching a predator with limitations), quick variant,
 # end to end: 81 seeded runs on a local pool, then the report with its claim table.

@@ -1,6 +1,6 @@
 """The ``mpades`` command line.
 
-The kernel offers ``run``, ``bench``, ``profile`` and ``domains``; further
+The kernel offers ``run``, ``bench``, ``profile``, ``domains``, ``trace`` and ``check``; further
 sub-commands come from the ``mpades.commands`` entry-point group (see
 :mod:`mpades.plugins`).  Every handler returns an exit code; user errors are
 reported as one line on standard error with exit code 2.
@@ -39,7 +39,7 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-KERNEL_COMMANDS = ("run", "domains", "bench", "profile", "trace")
+KERNEL_COMMANDS = ("run", "domains", "bench", "profile", "trace", "check")
 
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
@@ -108,4 +108,8 @@ def _dispatch(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # `python -m mpades.cli`: run the imported module's main, so that the
+    # commands' UserError is the class main() catches (not a __main__ copy).
+    from mpades.cli import main as _main
+
+    sys.exit(_main())

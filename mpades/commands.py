@@ -51,8 +51,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("profile", help="think-time profile of a finished run")
     p.add_argument("run_dir", help="a run's output directory (or its summary.json)")
     p.add_argument("--json", action="store_true")
-    p.add_argument("--plot", metavar="FILE.png", help="write a histogram of think times")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="write think-time histograms, one panel per agent")
+    p.add_argument("--log", action="store_true", help="with --plot: counts on a log axis")
     p.set_defaults(func=cmd_profile)
+
+    p = sub.add_parser("check", help="conformance check of a domain (the world's contract)")
+    p.add_argument("domain", help="a domain name from `mpades domains`, or module:Class")
+    p.add_argument("--agents", default="2",
+                   help="how many random agents, or their names (comma-separated)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="a world parameter (VALUE in TOML syntax; repeatable)")
+    p.add_argument("--end-time", type=int, default=500, help="ticks per checking run")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=cmd_check)
 
     p = sub.add_parser("trace", help="inspect traces")
     tsub = p.add_subparsers(dest="trace_cmd", metavar="ACTION", parser_class=type(p))
@@ -245,7 +257,7 @@ def cmd_profile(args: argparse.Namespace) -> int:
         return 1
     if args.plot:
         try:
-            plot_histograms(summary, args.plot)
+            plot_histograms(summary, args.plot, log=args.log)
         except (OSError, ValueError) as exc:  # an unwritable path or an unknown extension
             raise UserError(f"--plot {args.plot}: {exc}") from None
     if args.json:
@@ -255,6 +267,56 @@ def cmd_profile(args: argparse.Namespace) -> int:
         if args.plot:
             print(f"histogram written to {args.plot}")
     return 0
+
+
+def _toml_value(text: str) -> Any:
+    import tomllib
+
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word: a string
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from mpades.config import ConfigError, RunConfig, resolve_world
+    from mpades.testing import GUIDE, run_checks
+
+    params: dict[str, Any] = {}
+    for item in args.param:
+        key, eq, value = item.partition("=")
+        if not eq or not key.strip():
+            raise UserError(f"--param needs KEY=VALUE, got {item!r}")
+        params[key.strip()] = _toml_value(value.strip())
+    agents: int | list[str]
+    if args.agents.isdigit():
+        agents = int(args.agents)
+        if agents < 1:
+            raise UserError("--agents must be >= 1")
+    else:
+        agents = [a.strip() for a in args.agents.split(",") if a.strip()]
+    if args.end_time < 1 or args.seed < 0:
+        raise UserError("--end-time must be >= 1 and --seed >= 0")
+    config = RunConfig.model_construct(domain=args.domain, world=params)
+    try:
+        world_cls, params = resolve_world(config, "check")
+    except ConfigError as exc:
+        raise UserError(str(exc)) from None
+    try:
+        report = run_checks(world_cls, params, agents=agents, end_time=args.end_time,
+                            seed=args.seed)
+    except (TypeError, ValueError) as exc:  # the world could not be built from the params
+        raise UserError(f"{args.domain}: cannot build the world: {exc}") from None
+    n = agents if isinstance(agents, int) else len(agents)
+    print(f"check {report.world} ({args.domain}): {n} random agents, {args.end_time} ticks, "
+          f"seed {args.seed}, twice")
+    for line in report.lines():
+        print(line)
+    errors, warns = len(report.errors), len(report.warnings)
+    verdict = "FAILED" if errors else "OK"
+    print(f"{verdict}: {errors} broken rule(s), {warns} warning(s)"
+          + (f"; see {GUIDE}" if errors or warns else ""))
+    return 1 if errors else 0
 
 
 def cmd_trace_verify(args: argparse.Namespace) -> int:

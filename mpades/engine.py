@@ -39,7 +39,15 @@ RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = ran
 KIND_NAMES = ("act", "world", "sense", "think_end", "deliver", "timer")
 
 class SchedulingError(RuntimeError):
-    """A world asked for something the engine cannot schedule (past time, unknown agent)."""
+    """A world asked for something the engine cannot schedule.
+
+    ``kind`` says what: ``past`` (a time before the event being processed),
+    ``unknown-agent``, ``bad-time`` (not an int tick) or ``bad-period``.
+    """
+
+    def __init__(self, message: str, kind: str) -> None:
+        super().__init__(message)
+        self.kind = kind
 
 
 class LatencyError(RuntimeError):
@@ -151,16 +159,16 @@ class Engine:
         try:
             return self._by_name[name]
         except KeyError:
-            raise SchedulingError(f"unknown agent {name!r}") from None
+            raise SchedulingError(f"unknown agent {name!r}", "unknown-agent") from None
 
     def _check_time(self, t: int, rank: int, what: str) -> int:
         if not isinstance(t, (int, np.integer)) or isinstance(t, bool):
-            raise SchedulingError(f"{what} time must be an int tick, got {t!r}")
+            raise SchedulingError(f"{what} time must be an int tick, got {t!r}", "bad-time")
         key = make_key(int(t), rank)
         if key < self._key:
             raise SchedulingError(
                 f"{what} scheduled in the past: t={t} while processing "
-                f"{KIND_NAMES[self._key & 7]} at t={self._key >> RANK_BITS}"
+                f"{KIND_NAMES[self._key & 7]} at t={self._key >> RANK_BITS}", "past"
             )
         return key
 
@@ -175,7 +183,8 @@ class Engine:
         """Create sensations for ``agents`` every ``period`` ticks, from ``first``
         (default ``now + period``).  Returns a handle with ``cancel()``."""
         if not isinstance(period, int) or period < 1:
-            raise SchedulingError(f"sense_every period must be an int >= 1, got {period!r}")
+            raise SchedulingError(f"sense_every period must be an int >= 1, got {period!r}",
+                                  "bad-period")
         start = self.now + period if first is None else first
         key = self._check_time(start, RANK_SENSE, "sensation")
         handle = Periodic(tuple(self._rt(a) for a in agents), period)

@@ -91,28 +91,48 @@ def render_think_table(summary: dict[str, Any], console: Console | None = None) 
         console.print(f"({len(rows) - len(shown)} agents not shown; use --json)")
 
 
-def plot_histograms(summary: dict[str, Any], path: str) -> None:
-    """Write a PNG histogram of think times (one series per agent, up to 12)."""
+#: Panels drawn by :func:`plot_histograms`; more agents are summarised in the title.
+MAX_PANELS = 12
+
+
+def plot_histograms(summary: dict[str, Any], path: str, log: bool = False) -> None:
+    """Write a PNG of think times: one panel per agent (up to :data:`MAX_PANELS`).
+
+    Panels share the x axis (ms of simulated time per cycle), so agents
+    compare at a glance; each marks its p50, p95 and max, so the tail shows
+    even when a few cycles make it.  ``log`` draws counts on a log axis.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     tick = summary.get("tick_seconds") or 1.0
-    fig, ax = plt.subplots(figsize=(7, 4))
-    items = list(summary["think"].items())
-    for agent, st in items[:12]:
-        hist = {int(k): v for k, v in (st.get("histogram") or {}).items()}
-        if not hist:
-            continue
+    items = [(a, st) for a, st in summary["think"].items() if st.get("histogram")]
+    shown = items[:MAX_PANELS]
+    n = max(1, len(shown))
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.2 + 1.3 * n), sharex=True, squeeze=False)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, (agent, st) in enumerate(shown):
+        ax = axes[i][0]
+        hist = {int(k): v for k, v in st["histogram"].items()}
         xs = sorted(hist)
-        ax.bar([x * tick * 1000 for x in xs], [hist[x] for x in xs], width=tick * 1000 * 0.8,
-               alpha=0.5, label=str(agent))
-    ax.set_xlabel("think time per cycle (ms simulated)")
-    ax.set_ylabel("cycles")
-    ax.set_title("think-time histogram")
-    if items:
-        ax.legend(fontsize="small")
+        ax.bar([x * tick * 1000 for x in xs], [hist[x] for x in xs], width=tick * 1000 * 0.9,
+               color=colors[i % len(colors)], label=str(agent))
+        for key, style in (("p50_ticks", ":"), ("p95_ticks", "--"), ("max_ticks", "-")):
+            ax.axvline(st.get(key, 0) * tick * 1000, color="0.3", linestyle=style,
+                       linewidth=0.8)
+        if log:
+            ax.set_yscale("log")
+        ax.set_ylabel("cycles")
+        ax.set_title(f"{agent} ({st.get('mode')}): {st.get('cycles', 0)} cycles, p50 "
+                     f"{st.get('p50_s', 0) * 1000:g} / p95 {st.get('p95_s', 0) * 1000:g} / max "
+                     f"{st.get('max_s', 0) * 1000:g} ms", fontsize="small", loc="left")
+    axes[-1][0].set_xlabel("think time per cycle (ms simulated; lines: p50, p95, max)")
+    more = f" (first {len(shown)} of {len(items)} agents)" if len(items) > len(shown) else ""
+    fig.suptitle(f"think-time histogram per agent{more}")
+    if not shown:
+        axes[0][0].text(0.5, 0.5, "no think cycles", ha="center", va="center")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

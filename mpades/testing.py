@@ -2,9 +2,13 @@
 
 ``check_world(MyWorld, params={...})`` builds the world, drives it with
 random agents (valid sampled actions mixed with garbage, timers, idle
-cycles) and reports every contract violation it finds.  Each
-:class:`Violation` names its rule:
+cycles) and reports every contract violation it finds.  Each check has a
+name, a severity and a fix (:data:`CHECKS`); every message ends with the
+fix and a pointer to ``docs/writing-a-domain.md``.
 
+Errors (the world breaks its contract):
+
+``missing-method``         a required method (``setup``, ``sense``, ``realize``) is not overridden
 ``latency``                declared latencies missing, negative, or under their minimum
 ``sense-before-setup``     ``sense`` answered before ``setup`` instead of raising
 ``parse-action-mutates``   ``parse_action`` changed the world's snapshot
@@ -17,38 +21,118 @@ cycles) and reports every contract violation it finds.  Each
 ``crash``                  a world method raised during the run
 ``nondeterministic``       two runs with the same seed gave different digests
 
-By default a :class:`WorldCheckError` listing all violations is raised; pass
-``raise_errors=False`` to get the list instead.
+Warnings (a check that could not be made, or a likely mistake):
+
+``no-snapshot``            ``snapshot()`` returns ``None``: ``parse-action-mutates`` can never fire
+``no-sample-action``       ``sample_action()`` returns ``None``: only garbage actions were sent
+``no-sensations``          no agent sensed anything: ``sense`` and the agents were never exercised
+``all-rejected``           every action was rejected, the sampled valid ones too
+
+:func:`check_world` raises :class:`WorldCheckError` listing the errors (or
+returns them with ``raise_errors=False``) and issues each warning as a
+:class:`CheckWarning`; :func:`run_checks` returns both, grouped by check with
+a count, as ``mpades check DOMAIN`` prints them.
 """
 
 from __future__ import annotations
 
-import json
-import traceback
+import warnings
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from mpades.agent import Agent, ThinkContext
-from mpades.canonical import Recorder, encode
+from mpades.canonical import NotJSONError, Recorder, encode, to_json
 from mpades.engine import AgentEntry, Engine, LatencyError, SchedulingError
 from mpades.think import DeclaredClock
-from mpades.world import ActionError, WorldModel, validate_latencies
+from mpades.tracebacks import user_frame
+from mpades.world import REQUIRED_METHODS, ActionError, WorldModel, validate_latencies
 
 GARBAGE: tuple[Any, ...] = (None, "garbage", -1, 1e300, {"x": [1, 2]}, [None], "")
+GUIDE = "docs/writing-a-domain.md"
+
+#: Every check: its severity and how to fix what it found.
+CHECKS: dict[str, tuple[str, str]] = {
+    "missing-method": ("error", "override it in the world class (see the contract table)"),
+    "latency": ("error", "declare int latencies >= their minimums and min_act_latency >= 1"),
+    "sense-before-setup": ("error", "raise NotSetUpError when sense() is called before setup()"),
+    "parse-action-mutates": ("error", "only validate in parse_action(); change state in "
+                                      "realize()"),
+    "parse-action-error": ("error", "raise ActionError for every invalid action"),
+    "action-latency": ("error", "return at least min_act_latency from action_latency()"),
+    "schedule-past": ("error", "schedule at ctx.now or later"),
+    "schedule-invalid": ("error", "schedule int ticks for agents in ctx.agents"),
+    "not-json": ("error", "return dicts (str keys), lists, str, int, float, bool or None; "
+                          "numpy is converted"),
+    "done-not-bool": ("error", "return True or False from done()"),
+    "crash": ("error", "fix the exception at the frame shown"),
+    "nondeterministic": ("error", "use ctx.rng (never global random state) and stable "
+                                  "iteration orders"),
+    "no-snapshot": ("warning", "return the world's state as JSON data from snapshot()"),
+    "no-sample-action": ("warning", "return a random valid raw action from sample_action()"),
+    "no-sensations": ("warning", "schedule sensing in setup() (ctx.sense_every / ctx.sense_at)"),
+    "all-rejected": ("warning", "make sample_action() return actions parse_action() accepts"),
+}
 
 
 @dataclass(frozen=True)
 class Violation:
-    """One broken contract: the rule's name and what happened."""
+    """One broken rule (or a warning): the check's name and what happened."""
 
     rule: str
     message: str
 
+    @property
+    def severity(self) -> str:
+        """``error`` or ``warning``."""
+        return CHECKS[self.rule][0]
+
+    @property
+    def fix(self) -> str:
+        """How to fix it."""
+        return CHECKS[self.rule][1]
+
     def __str__(self) -> str:
-        return f"[{self.rule}] {self.message}"
+        return f"[{self.rule}] {self.message}; fix: {self.fix} ({GUIDE})"
+
+
+@dataclass
+class CheckReport:
+    """What :func:`run_checks` found: each check's first message and how often it fired."""
+
+    world: str
+    found: dict[str, Violation] = field(default_factory=dict)
+    counts: dict[str, int] = field(default_factory=dict)
+
+    def add(self, rule: str, message: str) -> None:
+        """Record one finding of ``rule`` (the first message is kept; the rest counted)."""
+        self.found.setdefault(rule, Violation(rule, message))
+        self.counts[rule] = self.counts.get(rule, 0) + 1
+
+    @property
+    def errors(self) -> list[Violation]:
+        """The errors, one per broken rule, in the order first found."""
+        return [v for v in self.found.values() if v.severity == "error"]
+
+    @property
+    def warnings(self) -> list[Violation]:
+        """The warnings, one per check, in the order first found."""
+        return [v for v in self.found.values() if v.severity == "warning"]
+
+    def lines(self) -> list[str]:
+        """One line per error, then per warning, with its count."""
+        out = []
+        for v in self.errors + self.warnings:
+            n = self.counts[v.rule]
+            times = f" ({n} times)" if n > 1 else ""
+            out.append(f"{v.severity}: {v}{times}")
+        return out
+
+
+class CheckWarning(UserWarning):
+    """A check :func:`check_world` could not make, or a likely mistake."""
 
 
 class WorldCheckError(AssertionError):
@@ -63,15 +147,24 @@ class WorldCheckError(AssertionError):
 class RandomAgent(Agent):
     """Sends sampled valid actions, garbage, or nothing; sometimes sets a timer."""
 
-    def __init__(self, sample: Callable[[str, np.random.Generator], Any]) -> None:
+    def __init__(self, sample: Callable[[str, np.random.Generator], Any],
+                 counts: dict[str, int]) -> None:
         self._sample = sample
+        self._counts = counts
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
         rng = ctx.rng
+        if not ctx.woken:
+            self._counts["sensed"] += 1
         for _ in range(int(rng.integers(0, 3))):
             if rng.random() < 0.7:
                 raw = self._sample(ctx.agent, rng)
-                ctx.act(raw if raw is not None else GARBAGE[int(rng.integers(len(GARBAGE)))])
+                if raw is None:
+                    self._counts["unsampled"] += 1
+                    raw = GARBAGE[int(rng.integers(len(GARBAGE)))]
+                else:
+                    self._counts["sampled"] += 1
+                ctx.act(raw)
             else:
                 ctx.act(GARBAGE[int(rng.integers(len(GARBAGE)))])
             ctx.spend(int(rng.integers(0, 3)))
@@ -79,12 +172,12 @@ class RandomAgent(Agent):
             ctx.wake_at(ctx.now + int(rng.integers(1, 20)))
 
 
-def _is_json(value: Any) -> bool:
+def _json_problem(value: Any, what: str) -> str | None:
     try:
-        json.loads(encode(value))
-    except (TypeError, ValueError):
-        return False
-    return True
+        to_json(value, what)
+    except NotJSONError as exc:
+        return str(exc)
+    return None
 
 
 class _Checked(WorldModel):
@@ -105,8 +198,9 @@ class _Checked(WorldModel):
 
     def sense(self, agent: str, t: int) -> Any:
         s = self._inner.sense(agent, t)
-        if not _is_json(s):
-            self._report("not-json", f"sense({agent!r}, {t}) returned {type(s).__name__}")
+        problem = _json_problem(s, f"sense({agent!r}, {t})")
+        if problem:
+            self._report("not-json", problem)
             return None
         return s
 
@@ -118,8 +212,7 @@ class _Checked(WorldModel):
             raise
         except Exception as exc:
             self._report("parse-action-error",
-                         f"parse_action({agent!r}, {raw!r}) raised {type(exc).__name__}: {exc}; "
-                         "invalid actions must raise ActionError")
+                         f"parse_action({agent!r}, {raw!r}) raised {type(exc).__name__}: {exc}")
             raise ActionError(str(exc)) from None
         finally:
             if encode(self._inner.snapshot()) != before:
@@ -144,6 +237,9 @@ class _Checked(WorldModel):
             self._report("done-not-bool", f"done() returned {d!r}")
         return bool(d)
 
+    def finish(self) -> None:
+        self._inner.finish()
+
     def snapshot(self) -> Any:
         return self._inner.snapshot()
 
@@ -157,6 +253,104 @@ def _agent_names(agents: int | Sequence[str | tuple[str, str]]) -> list[tuple[st
     return [(a, a) if isinstance(a, str) else (a[0], a[1]) for a in agents]
 
 
+_SCHEDULING_RULES = {"past": "schedule-past"}
+
+
+def run_checks(
+    world: type[WorldModel] | Callable[[], WorldModel],
+    params: dict[str, Any] | None = None,
+    *,
+    agents: int | Sequence[str | tuple[str, str]] = 2,
+    end_time: int = 500,
+    seed: int = 0,
+) -> CheckReport:
+    """Drive a world with random agents; every finding, grouped by check with a count.
+
+    ``world`` is a world class (built as ``world(**params)``) or a factory.
+    ``agents`` is a count or a list of names (or ``(name, role)`` pairs) the
+    domain needs.
+    """
+    params = params or {}
+
+    def make() -> WorldModel:
+        return world(**params) if isinstance(world, type) else world()
+
+    probe = make()
+    report = CheckReport(type(probe).__name__)
+    for method in REQUIRED_METHODS:
+        if getattr(type(probe), method) is getattr(WorldModel, method):
+            report.add("missing-method", f"{report.world}.{method}() is required")
+    try:
+        validate_latencies(probe)
+    except ValueError as exc:
+        report.add("latency", str(exc))
+    if report.found:
+        return report
+
+    names = _agent_names(agents)
+    try:
+        answer = probe.sense(names[0][0] if names else "agent-0", 0)
+    except Exception:
+        pass  # raising is the contract
+    else:
+        report.add("sense-before-setup", f"sense() before setup() returned {answer!r} "
+                                         "instead of raising")
+
+    digests = []
+    counts = {"sensed": 0, "sampled": 0, "unsampled": 0}
+    inner = probe
+    for _ in range(2):
+        inner = make()
+        checked = _Checked(inner, report.add)
+        entries = [
+            AgentEntry(n, RandomAgent(inner.sample_action, counts), DeclaredClock(1), role=r,
+                       pending="latest" if i % 2 else "queue")
+            for i, (n, r) in enumerate(names)
+        ]
+        engine: Engine | None = None
+        try:
+            engine = Engine(checked, entries, end_time=end_time, seed=seed, recorder=Recorder())
+            stats = engine.run()
+        except SchedulingError as exc:
+            report.add(_SCHEDULING_RULES.get(exc.kind, "schedule-invalid"), str(exc))
+            break
+        except LatencyError as exc:
+            report.add("action-latency", str(exc))
+            break
+        except NotJSONError as exc:
+            report.add("not-json", str(exc))
+            break
+        except Exception as exc:
+            at = user_frame(exc)
+            report.add("crash", f"{type(exc).__name__}: {exc}" + (f" at {at}" if at else ""))
+            break
+        digests.append(stats.digest)
+        for what, value in (("snapshot()", inner.snapshot()), ("metrics()", inner.metrics())):
+            problem = _json_problem(value, what)
+            if problem:
+                report.add("not-json", problem)
+        if not isinstance(inner.metrics(), dict):
+            report.add("not-json", "metrics() must return a dict")
+        rejected = sum(st["rejected"] for st in engine.think_stats().values())
+        acted = sum(st["actions"] for st in engine.think_stats().values())
+        if counts["sampled"] and acted and rejected == acted:
+            report.add("all-rejected", f"all {acted} actions were rejected, "
+                                       f"{counts['sampled']} sampled valid ones too")
+    if len(digests) == 2 and digests[0] != digests[1]:
+        report.add("nondeterministic",
+                   f"two runs with seed {seed} gave digests {digests[0][:12]} and "
+                   f"{digests[1][:12]}")
+    if inner.snapshot() is None:
+        report.add("no-snapshot", "snapshot() returns None, so parse-action-mutates "
+                                  "cannot be checked")
+    if counts["unsampled"] and not counts["sampled"]:
+        report.add("no-sample-action", "sample_action() returns None, so only garbage actions "
+                                       "were sent and realize() was not exercised")
+    if digests and not counts["sensed"] and not report.errors:
+        report.add("no-sensations", f"no agent sensed anything in {end_time} ticks")
+    return report
+
+
 def check_world(
     world: type[WorldModel] | Callable[[], WorldModel],
     params: dict[str, Any] | None = None,
@@ -168,90 +362,14 @@ def check_world(
 ) -> list[Violation]:
     """Drive a world with random agents and report each contract violation.
 
-    ``world`` is a world class (built as ``world(**params)``) or a factory.
-    ``agents`` is a count or a list of names (or ``(name, role)`` pairs) the
-    domain needs.  Returns the violations (empty when the world conforms), or
-    raises :class:`WorldCheckError` when ``raise_errors`` and any were found.
+    Returns the errors (empty when the world conforms), or raises
+    :class:`WorldCheckError` listing them when ``raise_errors``.  Warnings
+    (checks that could not be made) are issued as :class:`CheckWarning`.
+    See :func:`run_checks` for the arguments.
     """
-    params = params or {}
-
-    def make() -> WorldModel:
-        return world(**params) if isinstance(world, type) else world()
-
-    found: list[Violation] = []
-
-    def report(rule: str, message: str) -> None:
-        v = Violation(rule, message)
-        if v not in found:
-            found.append(v)
-
-    probe = make()
-    name = type(probe).__name__
-    try:
-        validate_latencies(probe)
-    except ValueError as exc:
-        report("latency", str(exc))
-        return _finish(name, found, raise_errors)
-
-    names = _agent_names(agents)
-    try:
-        answer = probe.sense(names[0][0] if names else "agent-0", 0)
-    except Exception:
-        pass  # raising is the contract
-    else:
-        report("sense-before-setup", f"sense() before setup() returned {answer!r} "
-                                     "instead of raising")
-
-    digests = []
-    for _ in range(2):
-        inner = make()
-        checked = _Checked(inner, report)
-        sample = inner.sample_action
-        entries = [
-            AgentEntry(n, RandomAgent(sample), DeclaredClock(1), role=r,
-                       pending="latest" if i % 2 else "queue")
-            for i, (n, r) in enumerate(names)
-        ]
-        recorder = Recorder()
-        try:
-            engine = Engine(checked, entries, end_time=end_time, seed=seed, recorder=recorder)
-            stats = engine.run()
-        except SchedulingError as exc:
-            rule = "schedule-past" if "in the past" in str(exc) else "schedule-invalid"
-            report(rule, str(exc))
-            break
-        except LatencyError as exc:
-            report("action-latency", str(exc))
-            break
-        except TypeError as exc:
-            if "is not JSON data" in str(exc):
-                report("not-json", f"a world event or action is not JSON data: {exc}")
-            else:
-                report("crash", _describe(exc))
-            break
-        except Exception as exc:
-            report("crash", _describe(exc))
-            break
-        digests.append(stats.digest)
-        for what, value in (("snapshot()", inner.snapshot()), ("metrics()", inner.metrics())):
-            if not _is_json(value):
-                report("not-json", f"{what} returned something that is not JSON data")
-        if not isinstance(inner.metrics(), dict):
-            report("not-json", "metrics() must return a dict")
-    if len(digests) == 2 and digests[0] != digests[1]:
-        report("nondeterministic",
-               f"two runs with seed {seed} gave digests {digests[0][:12]} and {digests[1][:12]}; "
-               "use ctx.rng (never global random state) and stable iteration orders")
-    return _finish(name, found, raise_errors)
-
-
-def _describe(exc: BaseException) -> str:
-    frame = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
-    where = f" at {frame.filename}:{frame.lineno} in {frame.name}" if frame else ""
-    return f"{type(exc).__name__}: {exc}{where}"
-
-
-def _finish(name: str, found: list[Violation], raise_errors: bool) -> list[Violation]:
-    if found and raise_errors:
-        raise WorldCheckError(name, found)
-    return found
+    report = run_checks(world, params, agents=agents, end_time=end_time, seed=seed)
+    for w in report.warnings:
+        warnings.warn(f"world {report.world}: {w}", CheckWarning, stacklevel=2)
+    if report.errors and raise_errors:
+        raise WorldCheckError(report.world, report.errors)
+    return report.errors

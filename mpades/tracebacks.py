@@ -6,6 +6,7 @@ A crash deep in an agent or a world is reported by where it happened in the
 
 from __future__ import annotations
 
+import os
 import sysconfig
 import traceback
 from pathlib import Path
@@ -44,4 +45,8 @@ def user_frame(exc: BaseException) -> str | None:
         return None
     f = stack[-1]
     line = f" -> {f.line.strip()}" if f.line else ""
-    return f"{f.filename}:{f.lineno} in {f.name}{line}"
+    path = f.filename
+    if not path.startswith("<"):  # relative to the working directory when under it
+        rel = os.path.relpath(path)
+        path = path if rel.startswith("..") else rel
+    return f"{path}:{f.lineno} in {f.name}{line}"

@@ -95,6 +95,10 @@ class WorldContext(Protocol):
         ...
 
 
+#: The methods every world must override; the others have working defaults.
+REQUIRED_METHODS = ("setup", "sense", "realize")
+
+
 class WorldModel:
     """Base class of every domain's world model.
 
@@ -103,9 +107,27 @@ class WorldModel:
     out of the documented order; :func:`mpades.testing.check_world` checks
     that a world keeps its side of the contract.
 
+    **Required:** :meth:`setup`, :meth:`sense`, :meth:`realize`.
+    **Optional** (the default in brackets): :meth:`advance` (nothing),
+    :meth:`parse_action` (accept anything), :meth:`action_latency`
+    (``act_latency``), :meth:`on_event` (nothing), :meth:`agent_lost`
+    (nothing), :meth:`done` (never), :meth:`finish` (nothing),
+    :meth:`snapshot` (``None``: the checker then cannot test that
+    ``parse_action`` leaves the world alone), :meth:`metrics` (none),
+    :meth:`sample_action` (``None``: the checker sends only garbage).
+
+    Everything a world hands out -- sensations, metrics, snapshots, world
+    event payloads in the trace -- is JSON data: dicts with str keys, lists
+    (tuples are sent as lists), str, int, float, bool, None.  numpy scalars
+    and arrays are converted exactly, the same for every host; anything
+    else (a set, an object) stops the run with one line naming the call.
+
     A domain may declare ``Params``, a pydantic model of its parameters; run
     configs are then validated against it before anything runs, and the
-    world is built as ``World(**params)``.  ``agent_types`` maps short names
+    world is built as ``World(**params)`` with the validated values (without
+    ``Params``, with the config's ``[world]`` table as it is).  A
+    ``Path``-typed field given a relative path is resolved relative to the
+    config file.  ``agent_types`` maps short names
     that configs may use (``type = "random"``) to agent classes.
 
     ``output_dir`` is the folder a world may write its own files into (set
@@ -125,14 +147,14 @@ class WorldModel:
     agent_types: ClassVar[dict[str, str | type]] = {}
 
     def setup(self, ctx: WorldContext) -> None:
-        """Called once before the run starts: keep ``ctx``, schedule sensing."""
+        """Required.  Called once before the run starts: keep ``ctx``, schedule sensing."""
         raise NotImplementedError  # abstract
 
     def advance(self, to_time: SimTime) -> None:
         """Bring the state to ``to_time`` (called before any work at that time)."""
 
     def sense(self, agent: str, t: SimTime) -> Any:
-        """The sensation for ``agent`` at ``t`` (JSON data), or ``None`` for none.
+        """Required.  The sensation for ``agent`` at ``t`` (JSON data), or ``None`` for none.
 
         Must raise (typically :class:`NotSetUpError`) if called before setup.
         """
@@ -151,7 +173,7 @@ class WorldModel:
         return self.act_latency
 
     def realize(self, agent: str, action: Any, t: SimTime) -> None:
-        """Apply ``agent``'s ``action``, taking effect at ``t``."""
+        """Required.  Apply ``agent``'s ``action``, taking effect at ``t``."""
         raise NotImplementedError  # abstract
 
     def on_event(self, payload: Any, t: SimTime) -> None:

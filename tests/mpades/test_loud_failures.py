@@ -86,3 +86,32 @@ def test_profile_of_a_failed_run_says_what_happened(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith("FAILED run ValueError: no position for a at 20; ")
     assert "no think-time profile" in err
+
+
+def test_measured_time_below_a_tick_gets_a_note(tmp_path, capsys):
+    cfg = tmp_path / "m.toml"
+    cfg.write_text('domain = "bench"\nend_time = 400\n[world]\nperiod = 10\n'
+                   '[[agents]]\nname = "e"\ntype = "echo"\n'
+                   'think = { mode = "measured", cpu_scale = 1.0 }\n')
+    assert main(["run", str(cfg), "--out", str(tmp_path / "o")]) == 0
+    notes = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("note:")]
+    assert len(notes) == 1 and notes[0].startswith(
+        "note: agent 'e': measured think time is at most one tick in 100 % of cycles")
+    assert "raise cpu_scale or shorten tick_seconds (docs/think-time.md)" in notes[0]
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert summary["notes"] == notes
+
+
+def test_profile_plot_has_one_panel_per_agent_and_a_log_axis(tmp_path, capsys):
+    from matplotlib.image import imread
+
+    cfg = write(tmp_path, "Mover")
+    main(["run", str(cfg), "--out", str(tmp_path / "o")])
+    one = tmp_path / "one.png"
+    assert main(["profile", str(tmp_path / "o"), "--plot", str(one), "--log"]) == 0
+    cfg.write_text(cfg.read_text().replace('name = "a"', 'name = "a"\ncount = 3'))
+    main(["run", str(cfg), "--out", str(tmp_path / "o3")])
+    three = tmp_path / "three.png"
+    assert main(["profile", str(tmp_path / "o3"), "--plot", str(three)]) == 0
+    # figure height 1.2 + 1.3 inches per panel, at 100 dpi
+    assert (imread(one).shape[0], imread(three).shape[0]) == (250, 510)
