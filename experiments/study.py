@@ -55,7 +55,7 @@ from typing import Any, Literal, TypeVar
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from mpades.bundled import BundledFiles
-from mpades.config import TomlError, format_validation_error, read_toml
+from mpades.config import TomlError, format_validation_error, read_toml, resolve_file_params
 
 NAME = r"^[A-Za-z0-9_.-]+$"
 REDUCTIONS = ("value", "mean", "last", "first", "auc", "sum", "min", "max")
@@ -418,12 +418,19 @@ def _read_toml(path: Path, what: str) -> dict[str, Any]:
 
 
 def parse_study(data: dict[str, Any], source: str = "<study>", base_dir: Path | None = None) -> Study:
-    """Validate a study mapping; a string ``base`` is read relative to ``base_dir``."""
+    """Validate a study mapping; a string ``base`` is read relative to ``base_dir``.
+
+    File parameters of the base config (``Path``-typed fields of the world's
+    and agents' ``Params``) resolve relative to the file they are written in:
+    the base config file, or the study file for an inline ``[base]``.
+    """
     data = dict(data)
     base = data.get("base")
+    files_dir = base_dir or Path.cwd()
     if isinstance(base, str):
         base_path = (base_dir or Path.cwd()) / base
         data["base"] = _read_toml(base_path, "the base config")
+        files_dir = base_path.parent
     if isinstance(data.get("base"), dict):
         base_domain = data["base"].get("domain")
         if base_domain is not None and data.get("domain") not in (None, base_domain):
@@ -433,7 +440,8 @@ def parse_study(data: dict[str, Any], source: str = "<study>", base_dir: Path | 
             )
         if data.get("domain") is None and base_domain is not None:
             data["domain"] = base_domain
-        data["base"] = {**data["base"], "domain": data.get("domain")}
+        data["base"] = resolve_file_params({**data["base"], "domain": data.get("domain")},
+                                           files_dir.resolve())
     try:
         return Study.model_validate(data)
     except ValidationError as exc:

@@ -71,3 +71,17 @@ def test_agent_metrics_that_are_not_json_crash_the_agent_in_one_line():
         ctx.metric("seen", {1})
 
 
+
+
+def test_file_params_of_a_study_base_resolve_relative_to_the_study(tmp_path, monkeypatch):
+    from experiments.study import load_study
+
+    (tmp_path / "s").mkdir()
+    (tmp_path / "s" / "notes.txt").write_text("abc")
+    (tmp_path / "s" / "study.toml").write_text(
+        f'name = "n"\ndomain = "{WORLD}"\nseeds = 1\n[base]\nend_time = 20\n'
+        f'[[base.agents]]\nname = "a"\ntype = "{COUNTER}"\nparams = {{ notes = "notes.txt" }}\n'
+        '[metrics.moves]\n')
+    monkeypatch.chdir(tmp_path)
+    study = load_study(tmp_path / "s" / "study.toml")
+    assert study.base["agents"][0]["params"]["notes"] == str(tmp_path / "s" / "notes.txt")
