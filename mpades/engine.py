@@ -447,12 +447,14 @@ class Engine:
             rt.host.collect(rt)
         rt.thinking = False
         rec = self.recorder
-        if rt.c_error is None and rt.c_actions:
-            try:  # actions are JSON data, as they are from every host
-                rt.c_actions = [(off, raw if type(raw) in JSON_ATOMS else to_json(raw))
-                                for off, raw in rt.c_actions]
-            except NotJSONError:
-                rt.c_error = action_error([raw for _, raw in rt.c_actions])
+        if rt.c_error is None:
+            for _, raw in rt.c_actions:  # actions are JSON data, as from every host
+                if type(raw) not in JSON_ATOMS:
+                    try:
+                        rt.c_actions = [(off, to_json(a)) for off, a in rt.c_actions]
+                    except NotJSONError:
+                        rt.c_error = action_error([a for _, a in rt.c_actions])
+                    break
         if rt.c_error is not None:
             rt.traceback = rt.c_traceback
             self._lose(rt, rt.c_error)
