@@ -106,10 +106,11 @@ class Collisions:
                 s.flags[first] |= PLAYER_COLLIDE
                 s.flags[second] |= PLAYER_COLLIDE
                 a_new, b_new = self._separate_pairs(first, second)
-                np.add.at(total, first, a_new)
-                np.add.at(total, second, b_new)
-                count[:N_PLAYERS] += np.bincount(first, minlength=N_PLAYERS)
-                count[:N_PLAYERS] += np.bincount(second, minlength=N_PLAYERS)
+                who = np.concatenate([first, second])
+                where = np.concatenate([a_new, b_new])
+                total[:N_PLAYERS] += np.bincount(who, where.real, N_PLAYERS)
+                total[:N_PLAYERS] += 1j * np.bincount(who, where.imag, N_PLAYERS)
+                count[:N_PLAYERS] += np.bincount(who, minlength=N_PLAYERS)
             moved = count > 0
             zpos[moved] = total[moved] / count[moved]
             collided |= moved
