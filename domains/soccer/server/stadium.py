@@ -124,13 +124,11 @@ class Stadium:
         self.substituted: set[int] = set()
         #: substitutions to each type after the first kick-off (Team::ptypeUsedCount)
         self.type_used: dict[int, Counter[int]] = {LEFT: Counter(), RIGHT: Counter()}
-        # Logs as the server writes them (game_logging / text_logging), into log_dir only:
-        # a world without a log folder (tests, sweeps) writes no files.
-        p = self.params
-        self.rcg = (RcgWriter(log_dir, p, self.player_params, self.types)
-                    if log_dir is not None and p.game_logging else None)
-        self.rcl = RclWriter(log_dir, p) if log_dir is not None and p.text_logging else None
+        self.rcg: RcgWriter | None = None
+        self.rcl: RclWriter | None = None
         self.log_paths: list[str] = []
+        if log_dir is not None:
+            self.open_logs(log_dir)
         self.stats: Counter[str] = Counter()
         self.game_stats = GameStats(self.params.ball_decay, self.params.goal_width)
         #: wall seconds spent per part (physics, referee, vision, messages, logs), for benchmarks
@@ -139,6 +137,15 @@ class Stadium:
         self._kicked_off = False
         self._step_flags = self.state.flags.copy()
         self._last_mode = self.state.play_mode
+
+    def open_logs(self, log_dir: str) -> None:
+        """Start the game's logs as the server writes them (``game_logging``, ``text_logging``)
+        in ``log_dir``.  Without a log folder (tests, sweeps) nothing is written."""
+        p = self.params
+        if p.game_logging and self.rcg is None:
+            self.rcg = RcgWriter(log_dir, p, self.player_params, self.types)
+        if p.text_logging and self.rcl is None:
+            self.rcl = RclWriter(log_dir, p)
 
     # ---- connecting ---------------------------------------------------------------------
 

@@ -129,8 +129,8 @@ class SoccerWorld(WorldModel):
     def setup(self, ctx: WorldContext) -> None:
         self._ctx = ctx
         ex = self.extras
-        self.stadium = st = Stadium(self.server_params, self.player_params, rng=ctx.rng,
-                                    log_dir=ex["log_dir"])
+        # Logs are opened only once every client is accepted: a refused config writes nothing.
+        self.stadium = st = Stadium(self.server_params, self.player_params, rng=ctx.rng)
         self.trainer = Trainer(st)
         self._script: list[Any] = []
         if ex["script"]:
@@ -144,6 +144,8 @@ class SoccerWorld(WorldModel):
                 self._scripted[(team, unum)] = st.connect_player(team, unum=unum, silent=True)
         for info in ctx.agents:
             role = info.role
+            if role == info.name or info.name.startswith(f"{role}-"):
+                role = "player"  # no role given: the config uses the agent's name for it
             if role not in ROLES:
                 raise ConfigError(f"agent {info.name!r}: role must be one of {', '.join(ROLES)}, "
                                   f"got {role!r}")
@@ -172,6 +174,8 @@ class SoccerWorld(WorldModel):
             except ConnectError as exc:
                 raise ConfigError(f"agent {info.name!r} (team {team!r}): the server refuses it: "
                                   f"{exc.reply}") from None
+        if ex["log_dir"] is not None:
+            st.open_logs(ex["log_dir"])
         self._collect()
         ctx.sense_at(0, list(self._pending))
         ctx.schedule(self.cycle_ticks, "step")

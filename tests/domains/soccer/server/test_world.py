@@ -142,11 +142,20 @@ def test_one_body_command_per_cycle_and_errors_as_the_server_replies():
     assert w.metrics()["command_errors"] == 1
 
 
-def test_unknown_role_and_full_team_are_config_errors():
+def test_unknown_role_and_full_team_are_config_errors_that_write_no_log(tmp_path):
     from mpades.config import ConfigError
 
     with pytest.raises(ConfigError, match="role must be one of player, goalie, coach, trainer"):
-        play({"x": (Recorder(), "referee", {})})
+        play({"x": (Recorder(), "referee", {})}, world={"log_dir": str(tmp_path)})
     crowd = {f"p{k}": (Recorder(), "player", {"team": "A"}) for k in range(12)}
     with pytest.raises(ConfigError, match="no_more_player"):
-        play(crowd)
+        play(crowd, world={"log_dir": str(tmp_path)})
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_agents_without_a_role_are_players():
+    config = {"domain": "soccer", "end_time": 100, "world": SHORT,
+              "agents": [{"name": "north", "type": "chaser", "count": 2,
+                          "params": {"team": "north"}}]}
+    summary = run(parse_config(config))
+    assert summary["metrics"]["team_l"] == "north" and summary["status"] == "ok"
