@@ -144,7 +144,7 @@ class SoccerWorld(WorldModel):
                 self._scripted[(team, unum)] = st.connect_player(team, unum=unum, silent=True)
         for info in ctx.agents:
             role = info.role
-            if role == info.name or info.name.startswith(f"{role}-"):
+            if role not in ROLES and (role == info.name or info.name.startswith(f"{role}-")):
                 role = "player"  # no role given: the config uses the agent's name for it
             if role not in ROLES:
                 raise ConfigError(f"agent {info.name!r}: role must be one of {', '.join(ROLES)}, "
