@@ -40,12 +40,14 @@ from domains.soccer.server.referee import Referee
 from domains.soccer.server.state import (
     BALL,
     C_ATTENTIONTO,
+    C_MOVE,
     GOALIE,
     LEFT,
     N_TEAM,
     RIGHT,
     SIDES,
     STAND,
+    TYPE_FIELDS,
     UNUMS,
     GameState,
     player_index,
@@ -256,6 +258,9 @@ class Stadium:
         if isinstance(c, cmd.BODY_COMMANDS):
             if s.command_done[i]:
                 return
+            if isinstance(c, cmd.Move):  # an ignored move leaves the body command unused
+                self._move(client, i, c.x, c.y)
+                return
             s.command_done[i] = True
             if isinstance(c, cmd.Dash):
                 ph.dash(i, c.power, c.dir)
@@ -265,10 +270,8 @@ class Stadium:
                 ph.kick(i, c.power, c.dir)
             elif isinstance(c, cmd.Catch):
                 ph.catch(i, c.dir)
-            elif isinstance(c, cmd.Tackle):
-                ph.tackle(i, c.power, bool(c.foul))
             else:
-                self._move(client, i, c.x, c.y)
+                ph.tackle(i, c.power, bool(c.foul))
             return
         if isinstance(c, cmd.TurnNeck):
             if not s.turn_neck_done[i]:
@@ -339,24 +342,27 @@ class Stadium:
         return LEFT if word == names[0] else RIGHT if word == names[1] else None
 
     def _move(self, client: Client, i: int, x: float, y: float) -> None:
-        """``(move X Y)``: only before kick-off, after a goal, or for the goalie holding the ball."""
-        s = self.state
+        """``(move X Y)`` as ``Player::move``: before kick-off and after a goal, or for the
+        goalie holding the ball in a free kick (at most ``goalie_max_moves``, < 0: any)."""
+        s, p = self.state, self.params
         pm = s.play_mode
         side = client.side
         if pm in (PlayMode.before_kick_off, PlayMode.goal_l, PlayMode.goal_r):
-            self.physics.move_to(i, x * side, y * side)
-            if x > 0:
+            if (pm == PlayMode.before_kick_off and p.forbid_kick_off_offside
+                    and x >= -float(s.ptype[i, TYPE_FIELDS.index("player_size")])):
                 self._reply(client, "(warning moving_to_opponent_field)")
-            return
-        holding = s.ball_catcher == i
-        own_free_kick = pm == (PlayMode.free_kick_l if side == LEFT else PlayMode.free_kick_r)
-        if holding and own_free_kick:
-            if s.goalie_moves[i] >= self.params.goalie_max_moves:
-                self._reply(client, "(error too_many_moves)")
-                return
-            s.goalie_moves[i] += 1
             self.physics.move_to(i, x * side, y * side)
-        # otherwise the server ignores the move
+        elif pm in (PlayMode.free_kick_l, PlayMode.free_kick_r) and s.ball_catcher == i:
+            if p.goalie_max_moves < 0 or s.goalie_moves[i] < p.goalie_max_moves:
+                s.goalie_moves[i] += 1
+                self.physics.move_to(i, x * side, y * side)
+            else:
+                # the server still counts the move and uses up the body command
+                self._reply(client, "(error too_many_moves)")
+                s.counts[i, C_MOVE] += 1
+        else:
+            return  # ignored
+        s.command_done[i] = True
 
     def disconnect_player(self, i: int) -> None:
         """``(bye)`` or a lost agent: the player leaves the field, as on the server."""
