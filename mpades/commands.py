@@ -59,7 +59,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("check", help="conformance check of a domain (the world's contract)")
     p.add_argument("domain", help="a domain name from `mpades domains`, or module:Class")
     p.add_argument("--agents", default="2",
-                   help="how many random agents, or their names (comma-separated)")
+                   help="how many random agents, or their names, each NAME or NAME:ROLE "
+                        "(comma-separated)")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help="a world parameter (VALUE in TOML syntax; repeatable)")
     p.add_argument("--end-time", type=int, default=500, help="ticks per checking run")
@@ -288,13 +289,16 @@ def cmd_check(args: argparse.Namespace) -> int:
         if not eq or not key.strip():
             raise UserError(f"--param needs KEY=VALUE, got {item!r}")
         params[key.strip()] = _toml_value(value.strip())
-    agents: int | list[str]
+    agents: int | list[tuple[str, str]]
     if args.agents.isdigit():
         agents = int(args.agents)
         if agents < 1:
             raise UserError("--agents must be >= 1")
     else:
-        agents = [a.strip() for a in args.agents.split(",") if a.strip()]
+        agents = []
+        for item in filter(None, (a.strip() for a in args.agents.split(","))):
+            name, _, role = item.partition(":")
+            agents.append((name, role or name))
     if args.end_time < 1 or args.seed < 0:
         raise UserError("--end-time must be >= 1 and --seed >= 0")
     config = RunConfig.model_construct(domain=args.domain, world=params)

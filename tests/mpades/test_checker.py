@@ -186,3 +186,10 @@ def test_mpades_check_groups_each_broken_rule_in_one_line_with_a_count(capsys, m
     assert capsys.readouterr().out.splitlines()[-1] == "OK: 0 broken rule(s), 0 warning(s)"
     assert main(["check", "examples.coin_world:CoinWorld", "--param", "cells=1"]) == 2
     assert "world.cells: Input should be greater than or equal to 2" in capsys.readouterr().err
+
+
+def test_mpades_check_takes_agent_names_with_roles(capsys):
+    from mpades.cli import main
+
+    assert main(["check", "predator_prey", "--agents", "predator,coach:coach"]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "OK: 0 broken rule(s), 0 warning(s)"
