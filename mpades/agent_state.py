@@ -22,11 +22,12 @@ HOST_KINDS = ("inprocess", "subprocess", "ray")
 class AgentEntry:
     """An agent as the engine receives it: the object, its think clock and policy.
 
-    ``host`` says where it thinks.  For ``inprocess`` the engine calls
-    ``agent`` directly; otherwise ``agent_class`` (``"module:Class"``, built
-    with ``params`` where the agent runs) or ``command`` (any program that
-    speaks the protocol) is started, alone or with the agents of the same
-    ``group``.
+    ``pending`` is the policy for sensations that arrive while the agent
+    thinks: ``queue`` keeps them all, ``latest`` only the newest.  ``host``
+    says where it thinks.  For ``inprocess`` the engine calls ``agent``
+    directly; otherwise ``agent_class`` (``"module:Class"``, built with
+    ``params`` where the agent runs) or ``command`` (any program that speaks
+    the protocol) is started, alone or with the agents of the same ``group``.
     """
 
     name: str
@@ -44,10 +45,10 @@ class AgentEntry:
 class Periodic:
     """A ``sense_every`` schedule."""
 
-    __slots__ = ("rts", "period", "cancelled")
+    __slots__ = ("agents", "period", "cancelled")
 
-    def __init__(self, rts: tuple[AgentState, ...], period: int) -> None:
-        self.rts = rts
+    def __init__(self, agents: tuple[AgentState, ...], period: int) -> None:
+        self.agents = agents
         self.period = period
         self.cancelled = False
 
@@ -56,63 +57,111 @@ class Periodic:
         self.cancelled = True
 
 
+class CycleResult:
+    """An agent's outstanding think cycle: when it started and what it produced.
+
+    An agent thinks one cycle at a time, so one object serves all its cycles;
+    ``deadline`` is when the engine applies the result at the latest;
+    ``serial`` counts the cycles sent to a host.  In-process cycles fill it as they run (the
+    agent's :class:`ThinkContext` appends to ``actions`` and ``wakes``);
+    hosts fill it through :func:`mpades.hosts.store_result` and
+    :func:`mpades.hosts.store_error`, and set ``ready`` when they have.
+    """
+
+    __slots__ = ("serial", "start", "deadline", "actions", "wakes", "total", "cpu_ns", "error",
+                 "traceback", "ready", "tail_total", "tail_offset", "tail")
+
+    def __init__(self) -> None:
+        self.serial = 0
+        self.start = 0
+        self.deadline = 0
+        self.actions: list[tuple[int, Any]] = []  # (think ticks used when sent, raw action)
+        self.wakes: list[int] = []
+        self.total = 0
+        self.cpu_ns = 0
+        self.error: str | None = None  # set when the cycle failed: the agent is lost
+        self.traceback: str | None = None  # the agent's, when it crashed
+        self.ready = True  # False while a host still owes the result
+        # the end of the last one-action think line, for (tail_total, tail_offset)
+        self.tail_total = self.tail_offset = -1
+        self.tail = ""
+
+
+class AgentReport:
+    """What the engine counts and keeps of one agent, for :meth:`Engine.think_stats`."""
+
+    __slots__ = ("ticks", "cpu_ns", "actions", "rejected", "dropped", "first_reject",
+                 "returned", "traceback")
+
+    def __init__(self) -> None:
+        self.ticks: Counter[int] = Counter()  # think ticks -> cycles that took that long
+        self.cpu_ns = 0
+        self.actions = 0
+        self.rejected = 0
+        self.dropped = 0
+        self.first_reject: tuple[int, str] | None = None  # (time, reason)
+        self.returned: str | None = None  # type of the first non-None value think returned
+        self.traceback: str | None = None  # of the crash that lost the agent
+
+
 class AgentState:
-    """The engine's state of one agent, including its one outstanding think cycle.
+    """The engine's state of one agent: how it thinks, whether it is busy, what waits.
 
-    Hosts read and fill the cycle fields (``c_*``) through
-    :func:`mpades.hosts.store_result` and :func:`mpades.hosts.store_error`.
-
-    An agent thinks one cycle at a time, so the cycle lives here (``c_*``)
-    rather than in an object of its own; ``c_serial`` tells a stale entry of
-    the outstanding queue from the current cycle.
+    Hosts read the agent's configuration (``role``, ``params``,
+    ``agent_class``, ``command``, ``group``) and fill its :class:`CycleResult`.
     """
 
     __slots__ = (
-        "name", "jname", "index", "agent", "ctx", "clock", "latest", "busy_until",
-        "pending", "end_scheduled", "lost", "hist", "cpu_ns", "n_actions", "rejected",
-        "dropped", "thinking", "c_serial", "c_start", "c_actions", "c_wakes", "c_total",
-        "c_cpu", "c_error", "declared", "host", "host_kind", "group", "command", "agent_class",
-        "role", "params", "c_ready", "c_traceback", "traceback", "first_reject", "returned",
+        "name", "trace_name", "index", "entry", "agent", "ctx", "clock", "declared", "host",
+        "keep_latest", "thinking", "busy_until", "waiting", "end_scheduled", "lost", "cycle",
+        "stale_deadlines", "report",
     )
 
     def __init__(self, index: int, entry: AgentEntry, rng: np.random.Generator) -> None:
         self.name = entry.name
-        self.jname = encode(entry.name)
+        self.trace_name = encode(entry.name)  # as trace lines spell it
         self.index = index
+        self.entry = entry
         self.agent = entry.agent
         self.clock = entry.clock
         self.declared = isinstance(entry.clock, DeclaredClock)
         self.host: Any = None  # set by the engine for agents not in this process
-        self.host_kind = entry.host
-        self.group = entry.group
-        self.command = entry.command
-        self.agent_class = entry.agent_class
-        self.role = entry.role or entry.name
-        self.params = dict(entry.params)
-        self.c_ready = True
+        self.cycle = CycleResult()
         self.ctx = ThinkContext(entry.name, rng, None)
+        self.ctx.actions = self.cycle.actions
+        self.ctx.wakes = self.cycle.wakes
         entry.clock.bind(self.ctx)
-        self.latest = entry.pending == "latest"
-        self.busy_until = -1
-        self.pending: deque[tuple[Any, bool, int]] = deque()
-        self.end_scheduled = False
-        self.lost: str | None = None
-        self.hist: Counter[int] = Counter()
-        self.cpu_ns = 0
-        self.n_actions = 0
-        self.rejected = 0
-        self.dropped = 0
+        self.report = AgentReport()
+        self.keep_latest = entry.pending == "latest"
         self.thinking = False  # a cycle has started and its result is not yet applied
-        self.c_serial = 0
-        self.c_start = 0
-        self.c_actions: list[tuple[int, Any]] = []
-        self.c_wakes: list[int] = []
-        self.c_total = 0
-        self.c_cpu = 0
-        self.c_error: str | None = None
-        self.c_traceback: str | None = None
-        self.traceback: str | None = None  # of the crash that lost the agent
-        self.first_reject: tuple[int, str] | None = None  # (time, reason)
-        self.returned: str | None = None  # type of the first non-None value think returned
+        self.busy_until = -1  # the end of the last applied cycle
+        # sensations (and wake-ups) that arrived while busy: (sensation, woken, sent)
+        self.waiting: deque[tuple[Any, bool, int]] = deque()
+        self.end_scheduled = False  # a think_end event is queued for busy_until
+        self.lost: str | None = None
+        # deadlines of cycles applied early, whose apply-queue entries are still queued
+        self.stale_deadlines: list[int] = []
 
+    @property
+    def host_kind(self) -> str:
+        return self.entry.host
 
+    @property
+    def role(self) -> str:
+        return self.entry.role or self.entry.name
+
+    @property
+    def params(self) -> dict[str, Any]:
+        return self.entry.params
+
+    @property
+    def agent_class(self) -> str | None:
+        return self.entry.agent_class
+
+    @property
+    def command(self) -> list[str] | None:
+        return self.entry.command
+
+    @property
+    def group(self) -> str | None:
+        return self.entry.group

@@ -136,7 +136,8 @@ class Recorder:
         buf = self.buffer
         if not buf:
             return
-        text = "\n".join(buf) + "\n"
+        buf.append("")  # the last line's newline, without copying the text again
+        text = "\n".join(buf)
         buf.clear()
         self._hash.update(text.encode())
         if self._out is not None:

@@ -1,10 +1,10 @@
 """The simulation engine: the event loop and the agent cycle.
 
-Order of work at one tick ``t`` (kind ranks, lowest first): actions take
-effect (``act``), world events (``world``), sensations are created
-(``sense``), think cycles end (``think_end``), sensations arrive
-(``deliver``), timers fire (``timer``).  Before the first of them the world
-is advanced to ``t``.
+Order of work at one tick ``t`` (kind ranks, lowest first): results of think
+cycles are applied (``apply``), actions take effect (``act``), world events
+(``world``), sensations are created (``sense``), think cycles end
+(``think_end``), sensations arrive (``deliver``), timers fire (``timer``).
+Before the first of them except ``apply`` the world is advanced to ``t``.
 
 A think cycle that starts at ``t_k`` runs on its agent's host at once, but
 its result -- actions, think ticks, wake-ups -- is *applied* at a
@@ -14,12 +14,17 @@ concerns the same agent, whichever comes first.  Serial and parallel hosts
 apply results at the same points, so their traces are identical.  An agent
 with sensations already waiting when a cycle starts needs the result by
 ``t_k + 1``, because its next cycle may start as soon as this one ends.
+
+Every stage works on a whole batch -- the events of one tick and kind -- so
+the common case of many agents sensed at once costs one queue operation per
+stage, not per agent; the per-agent work is only the calls to the world and
+the agent and the few lines that record and schedule their results.
 """
 
 from __future__ import annotations
 
-import heapq
 import time
+from bisect import insort
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -27,16 +32,26 @@ from typing import Any
 import numpy as np
 
 from mpades.agent import AgentSetup, action_error
-from mpades.agent_state import HOST_KINDS, PENDING_POLICIES, AgentEntry, AgentState, Periodic
+from mpades.agent_state import (
+    HOST_KINDS,
+    PENDING_POLICIES,
+    AgentEntry,
+    AgentState,
+    CycleResult,
+    Periodic,
+)
 from mpades.canonical import JSON_ATOMS, NotJSONError, Recorder, encode, to_json
-from mpades.events import RANK_BITS, EventQueue, make_key
-from mpades.hosts import HostOptions
+from mpades.events import EventQueue
+from mpades.hosts import HostOptions, make_host
 from mpades.think import ReplayError
 from mpades.tracebacks import short_traceback
 from mpades.world import ActionError, AgentInfo, SimTime, WorldModel, validate_latencies
 
-RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(6)
-KIND_NAMES = ("act", "world", "sense", "think_end", "deliver", "timer")
+__all__ = ["AgentEntry", "Engine", "LatencyError", "RunStats", "SchedulingError", "make_host"]
+
+RANK_APPLY, RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(7)
+KIND_NAMES = ("apply", "act", "world", "sense", "think_end", "deliver", "timer")
+
 
 class SchedulingError(RuntimeError):
     """A world asked for something the engine cannot schedule.
@@ -52,17 +67,6 @@ class SchedulingError(RuntimeError):
 
 class LatencyError(RuntimeError):
     """A world declared a latency below its own declared minimum."""
-
-
-def make_host(kind: str, options: HostOptions) -> Any:
-    """A host of the given kind (imported on demand: Ray is an optional extra)."""
-    if kind == "subprocess":
-        from mpades.hosts.subprocess_host import SubprocessHost
-
-        return SubprocessHost(options)
-    from mpades.hosts.ray_host import RayHost
-
-    return RayHost(options)
 
 
 @dataclass
@@ -115,47 +119,45 @@ class Engine:
         self.recorder = recorder
         root = np.random.SeedSequence(self.seed)
         children = root.spawn(1 + len(agents))
-        self._world_seed = children[0]
         self.rng = np.random.Generator(np.random.PCG64(children[0]))
-        self._entries = list(agents)
         self._agent_seeds = children[1:]
-        self._rts = [
+        self._states = [
             AgentState(i, e, np.random.Generator(np.random.PCG64(s)))
             for i, (e, s) in enumerate(zip(agents, children[1:], strict=True))
         ]
-        self._by_name = {rt.name: rt for rt in self._rts}
+        self._by_name = {st.name: st for st in self._states}
         self.agents: tuple[AgentInfo, ...] = tuple(
             AgentInfo(e.name, e.role or e.name, dict(e.params)) for e in agents
         )
         self.now: SimTime = 0
-        self._key = -1  # key of the batch being processed; nothing may be scheduled before it
-        self._q = EventQueue()
-        # Outstanding think cycles, grouped by the time their result is needed:
-        # a heap of deadlines and, per deadline, (agent, cycle serial) in start order.
-        self._deadlines: list[int] = []
-        self._due: dict[int, list[tuple[AgentState, int]]] = {}
+        # (time, rank) of the batch being processed: nothing may be scheduled before it
+        self._processing = (-1, 0)
+        self._queue = EventQueue()
         self.events = 0
         self.lost: dict[str, str] = {}
         self._set_up = False
         self._finished = False
         self._host_options = host_options or HostOptions()
         self._hosts: list[Any] = []
-        self._min_act = world.min_act_latency
-        self._sense_lat = world.sense_latency
+        self._min_act_latency = world.min_act_latency
+        self._sense_latency = world.sense_latency
         # Most worlds use one act latency; skip the per-action call for them.
-        self._fixed_act_lat = (
+        self._fixed_act_latency = (
             world.act_latency
             if type(world).action_latency is WorldModel.action_latency
             else None
         )
+        # The handler of each event kind, by rank (apply batches are not events: see _process).
+        self._handlers = (None, self._do_act, self._do_world, self._do_sense,
+                          self._do_think_end, self._do_deliver, self._do_timer)
 
     # ---- WorldContext -------------------------------------------------------------
 
     def is_lost(self, agent: str) -> bool:
         """Whether ``agent`` has been lost."""
-        return self._rt(agent).lost is not None
+        return self._state(agent).lost is not None
 
-    def _rt(self, name: str) -> AgentState:
+    def _state(self, name: str) -> AgentState:
         try:
             return self._by_name[name]
         except KeyError:
@@ -164,18 +166,19 @@ class Engine:
     def _check_time(self, t: int, rank: int, what: str) -> int:
         if not isinstance(t, (int, np.integer)) or isinstance(t, bool):
             raise SchedulingError(f"{what} time must be an int tick, got {t!r}", "bad-time")
-        key = make_key(int(t), rank)
-        if key < self._key:
+        t = int(t)
+        if (t, rank) < self._processing:
+            now, now_rank = self._processing
             raise SchedulingError(
                 f"{what} scheduled in the past: t={t} while processing "
-                f"{KIND_NAMES[self._key & 7]} at t={self._key >> RANK_BITS}", "past"
+                f"{KIND_NAMES[now_rank]} at t={now}", "past"
             )
-        return key
+        return t
 
     def sense_at(self, t: SimTime, agents: Iterable[str]) -> None:
         """Create sensations for ``agents`` at time ``t``."""
-        key = self._check_time(t, RANK_SENSE, "sensation")
-        self._q.push(key, (tuple(self._rt(a) for a in agents), None))
+        t = self._check_time(t, RANK_SENSE, "sensation")
+        self._queue.push(t, RANK_SENSE, (tuple(self._state(a) for a in agents), None))
 
     def sense_every(
         self, agents: Iterable[str], period: SimTime, first: SimTime | None = None
@@ -185,16 +188,16 @@ class Engine:
         if not isinstance(period, int) or period < 1:
             raise SchedulingError(f"sense_every period must be an int >= 1, got {period!r}",
                                   "bad-period")
-        start = self.now + period if first is None else first
-        key = self._check_time(start, RANK_SENSE, "sensation")
-        handle = Periodic(tuple(self._rt(a) for a in agents), period)
-        self._q.push(key, (handle.rts, handle))
+        start = self._check_time(self.now + period if first is None else first, RANK_SENSE,
+                                 "sensation")
+        handle = Periodic(tuple(self._state(a) for a in agents), period)
+        self._queue.push(start, RANK_SENSE, (handle.agents, handle))
         return handle
 
     def schedule(self, t: SimTime, payload: Any) -> None:
         """Schedule a world event: ``world.on_event(payload, t)`` at ``t``."""
-        key = self._check_time(t, RANK_WORLD, "world event")
-        self._q.push(key, payload)
+        t = self._check_time(t, RANK_WORLD, "world event")
+        self._queue.push(t, RANK_WORLD, payload)
 
     # ---- running ------------------------------------------------------------------
 
@@ -202,17 +205,17 @@ class Engine:
         """Start remote hosts, set up agents (in config order), then the world."""
         tick = self.world.tick_seconds
         for kind in ("subprocess", "ray"):
-            rts = [rt for rt in self._rts if rt.host_kind == kind]
-            if not rts:
+            remote = [st for st in self._states if st.host_kind == kind]
+            if not remote:
                 continue
             host = make_host(kind, self._host_options)
             self._hosts.append(host)
-            for rt in rts:
-                rt.host = host
-            host.start(rts, self.seed, tick)
-        for rt, e, seed in zip(self._rts, self._entries, self._agent_seeds, strict=True):
-            if rt.host is None:
-                rt.agent.setup(AgentSetup(e.name, e.role or e.name, dict(e.params), rt.ctx.rng,
+            for st in remote:
+                st.host = host
+            host.start(remote, self.seed, tick)
+        for st, seed in zip(self._states, self._agent_seeds, strict=True):
+            if st.host is None:
+                st.agent.setup(AgentSetup(st.name, st.role, dict(st.params), st.ctx.rng,
                                           tick, seed))
         self.world.setup(self)
         self._set_up = True
@@ -246,63 +249,76 @@ class Engine:
         finally:
             self.close()
 
+    def peek(self) -> tuple[SimTime, str] | None:
+        """Time and kind of the next batch of events, or ``None`` if none is left."""
+        nxt = self._queue.peek()
+        return None if nxt is None else (nxt[0], KIND_NAMES[nxt[1]])
+
+    def step(self) -> None:
+        """Process the next batch of events -- every event of one time and kind --
+        as :meth:`run` does, ignoring ``end_time`` (for debugging and tests).
+
+        Raises :class:`IndexError` if no event is left.
+        """
+        if not self._set_up:
+            self.setup()
+        self._process(*self._queue.pop())
+
+    def _process(self, t: int, rank: int, batch: list[Any]) -> None:
+        if rank == RANK_APPLY:  # applying results neither moves time nor is an event
+            self._apply(t, batch)
+            return
+        self._processing = (t, rank)
+        if t != self.now:
+            self.now = t
+            self.world.advance(t)
+        self._handlers[rank](t, batch)
+
     def _run(self) -> RunStats:
         if not self._set_up:
             self.setup()
         wall0 = time.perf_counter()  # the event loop only: host start-up is not the run
         world = self.world
-        q = self._q
-        heap = q.heap
-        open_ = q.open
-        deadlines = self._deadlines
-        handlers = (self._do_act, self._do_world, self._do_sense, self._do_think_end,
-                    self._do_deliver, self._do_timer)
+        queue = self._queue
+        peek, pop, process = queue.peek, queue.pop, self._process
         end = self.end_time
-        end_key = make_key(end + 1, 0)
-        pop = heapq.heappop
         stopped_by = "world" if world.done() else "empty"
         while stopped_by == "empty":
-            # Results are applied before any event at or after their deadline.
-            if deadlines and deadlines[0] <= end and (
-                not heap or make_key(deadlines[0], 0) <= heap[0][0]
-            ):
-                self._apply_due(pop(deadlines))
-                continue
-            if not heap:
+            nxt = peek()
+            if nxt is None:
                 break
-            key = heap[0][0]
-            if key >= end_key:
-                stopped_by = "end_time"
+            if nxt[0] > end:
+                # Results due after the end are never applied: they are not work left.
+                if any(rank != RANK_APPLY for _, rank in queue.scheduled()):
+                    stopped_by = "end_time"
                 break
-            _, _, batch = pop(heap)
-            del open_[key]
-            self._key = key
-            t = key >> RANK_BITS
-            if t != self.now:
-                self.now = t
-                world.advance(t)
-            handlers[key & 7](t, batch)
-            if world.done():
+            t, rank, batch = pop()
+            process(t, rank, batch)
+            if rank != RANK_APPLY and world.done():
                 stopped_by = "world"
         digest = self.recorder.hexdigest() if self.recorder is not None else None
         return RunStats(self.events, self.now, time.perf_counter() - wall0, stopped_by, digest,
                         dict(self.lost))
 
-    # ---- handlers -----------------------------------------------------------------
+    # ---- handlers, one per event kind: each takes a whole batch -------------------
 
     def _do_act(self, t: int, batch: list[tuple[AgentState, Any]]) -> None:
         realize = self.world.realize
         rec = self.recorder
         self.events += len(batch)
         if rec is None:
-            for rt, action in batch:
-                realize(rt.name, action, t)
-        else:
-            buf = rec.buffer
-            for rt, action in batch:
-                buf.append(f'[{t},"act",{rt.jname},{encode(action)}]')
-                realize(rt.name, action, t)
-            rec.maybe_flush()
+            for st, action in batch:
+                realize(st.name, action, t)
+            return
+        record = rec.buffer.append
+        head = f'[{t},"act",'
+        for st, action in batch:
+            if type(action) is int:  # an int is its own canonical text
+                record(f"{head}{st.trace_name},{action}]")
+            else:
+                record(f"{head}{st.trace_name},{encode(action)}]")
+            realize(st.name, action, t)
+        rec.maybe_flush()
 
     def _do_world(self, t: int, batch: list[Any]) -> None:
         on_event = self.world.on_event
@@ -313,35 +329,36 @@ class Engine:
                 rec.add(f'[{t},"world",null,{encode(payload)}]')
             on_event(payload, t)
 
-    def _do_sense(self, t: int, batch: list[tuple[tuple[AgentState, ...], Periodic | None]]) -> None:
+    def _do_sense(self, t: int, batch: list[tuple[tuple[AgentState, ...], Periodic | None]]
+                  ) -> None:
         sense = self.world.sense
         rec = self.recorder
-        buf = rec.buffer if rec is not None else None
-        arrive = make_key(t + self._sense_lat, RANK_DELIVER)
-        out: list[Any] | None = None
-        n = 0
-        for rts, handle in batch:
+        record = rec.buffer.append if rec is not None else None
+        head = f'[{t},"sense",'
+        arrivals: list[tuple[AgentState, Any]] = []
+        arrive = arrivals.append
+        for agents, handle in batch:
             if handle is not None:
                 if handle.cancelled:
                     continue
-                self._q.push(make_key(t + handle.period, RANK_SENSE), (rts, handle))
-            for rt in rts:
-                if rt.lost is not None:
+                self._queue.push(t + handle.period, RANK_SENSE, (agents, handle))
+            for st in agents:
+                if st.lost is not None:
                     continue
-                s = sense(rt.name, t)
+                s = sense(st.name, t)
                 if s is None:
                     continue
-                if type(s) not in JSON_ATOMS:  # every host gets the same plain data
-                    s = self._plain(s, f"sense({rt.name!r}, {t})")
-                n += 1
-                if buf is not None:
-                    buf.append(f'[{t},"sense",{rt.jname},{encode(s)}]')
-                if out is None:
-                    out = self._q.batch(arrive)
-                out.append((rt, s, t))
-        self.events += n
-        if rec is not None:
-            rec.maybe_flush()
+                kind = type(s)
+                if kind is not int and kind not in JSON_ATOMS:  # every host gets plain data
+                    s = self._plain(s, f"sense({st.name!r}, {t})")
+                if record is not None:  # an int is its own canonical text
+                    record(f"{head}{st.trace_name},{s if kind is int else encode(s)}]")
+                arrive((st, s))
+        if arrivals:
+            self.events += len(arrivals)
+            self._queue.batch(t + self._sense_latency, RANK_DELIVER).extend(arrivals)
+            if rec is not None:
+                rec.maybe_flush()
 
     def _plain(self, value: Any, call: str) -> Any:
         """``value`` as JSON data (:func:`~mpades.canonical.to_json`), or a one-line
@@ -351,188 +368,284 @@ class Engine:
         except NotJSONError:
             return to_json(value, f"world {type(self.world).__name__}: {call}")
 
-    def _do_deliver(self, t: int, batch: list[tuple[AgentState, Any, int]]) -> None:
-        start = self._start
-        for rt, s, sent in batch:
-            # The common case inline: an idle agent with nothing waiting.
-            if not rt.thinking and t >= rt.busy_until and not rt.pending and rt.lost is None:
-                start(rt, t, s, False, sent)
-            else:
-                self._arrive(rt, t, s, False, sent)
+    def _do_deliver(self, t: int, batch: list[tuple[AgentState, Any]]) -> None:
+        sent = t - self._sense_latency
+        due = None  # the apply batch of the cycles that start now: t + min_act
+        idle: list[tuple[AgentState, Any]] = []  # a run of arrivals that start at once
+        for arrival in batch:
+            st = arrival[0]
+            if not st.thinking and t >= st.busy_until and not st.waiting and st.lost is None:
+                idle.append(arrival)
+                continue
+            if idle:  # keep start order: start those before this one first
+                due = self._start(t, idle, False, sent, due)
+                idle = []
+            self._arrive(st, t, arrival[1], False, sent)
+        if idle:
+            self._start(t, idle, False, sent, due)
 
     def _do_timer(self, t: int, batch: list[AgentState]) -> None:
-        for rt in batch:
-            self._arrive(rt, t, None, True, t)
+        for st in batch:
+            self._arrive(st, t, None, True, t)
 
-    def _arrive(self, rt: AgentState, t: int, s: Any, woken: bool, sent: int) -> None:
-        if rt.lost is not None:
+    def _arrive(self, st: AgentState, t: int, s: Any, woken: bool, sent: int) -> None:
+        """A sensation (or a wake-up) for an agent that may be busy."""
+        if st.lost is not None:
             return
-        if rt.thinking:
-            self._apply(rt)
-            if rt.lost is not None:
+        if st.thinking:  # its next event is here: the result is needed now
+            self._apply(None, (st,))
+            if st.lost is not None:
                 return
-        if t >= rt.busy_until and not rt.pending:
-            self._start(rt, t, s, woken, sent)
+        if t >= st.busy_until and not st.waiting:
+            self._start(t, ((st, s),), woken, sent)
             return
-        if rt.latest and not woken:
-            pend = rt.pending
-            for item in [p for p in pend if not p[1]]:
-                pend.remove(item)
-                rt.dropped += 1
-                self.events += 1
-                if self.recorder is not None:
-                    self.recorder.add(f'[{t},"drop",{rt.jname},{item[2]}]')
-        rt.pending.append((s, woken, sent))
-        if not rt.end_scheduled:
-            rt.end_scheduled = True
-            self._q.push(make_key(rt.busy_until, RANK_THINK_END), rt)
+        if st.keep_latest and not woken:
+            self._drop_waiting_sensations(st, t)
+        st.waiting.append((s, woken, sent))
+        if not st.end_scheduled:
+            st.end_scheduled = True
+            self._queue.push(st.busy_until, RANK_THINK_END, st)
+
+    def _drop_waiting_sensations(self, st: AgentState, t: int) -> None:
+        """The ``latest`` policy: a new sensation replaces those still waiting."""
+        waiting = st.waiting
+        kept = [w for w in waiting if w[1]]  # wake-ups are never dropped
+        for _, _, sent in (w for w in waiting if not w[1]):
+            st.report.dropped += 1
+            self.events += 1
+            if self.recorder is not None:
+                self.recorder.add(f'[{t},"drop",{st.trace_name},{sent}]')
+        waiting.clear()
+        waiting.extend(kept)
 
     def _do_think_end(self, t: int, batch: list[AgentState]) -> None:
-        for rt in batch:
-            rt.end_scheduled = False
-            if rt.lost is None and rt.pending:
-                s, woken, sent = rt.pending.popleft()
-                self._start(rt, t, s, woken, sent)
+        for st in batch:
+            st.end_scheduled = False
+            if st.lost is None and st.waiting:
+                self._start_waiting(st, t)
 
-    def _start(self, rt: AgentState, t: int, s: Any, woken: bool, sent: int) -> None:
-        deadline = t + 1 if rt.pending else t + self._min_act
-        rt.thinking = True
-        serial = rt.c_serial = rt.c_serial + 1
-        rt.c_start = t
-        due = self._due.get(deadline)
-        if due is None:
-            due = self._due[deadline] = []
-            heapq.heappush(self._deadlines, deadline)
-        due.append((rt, serial))
-        if rt.host is not None:  # think on the agent's host, concurrently; collect at apply
-            rt.host.submit(rt, t, s, woken, sent)
-            return
-        # In-process think, inlined: this is the hot path of cheap agents.
-        ctx = rt.ctx
-        ctx.now = t
-        ctx.woken = woken
-        ctx.actions = rt.c_actions = []
-        ctx.wakes = rt.c_wakes = []
-        ctx.spent = 0
-        clock = rt.clock
-        try:
-            if rt.declared:  # fixed + spent: no clock calls needed
-                ret = rt.agent.think(ctx, s)
-                rt.c_total = ctx.fixed + ctx.spent
-                rt.c_cpu = 0
+    # ---- the agent cycle ----------------------------------------------------------
+
+    def _start(self, t: int, arrivals: Iterable[tuple[AgentState, Any]], woken: bool,
+               sent: int, due: list[AgentState] | None = None) -> list[AgentState] | None:
+        """Start a think cycle at ``t`` for each free ``(agent, sensation)``, in order.
+
+        A cycle's result is due at ``t + min_act``, or at ``t + 1`` if more
+        sensations wait.  ``due`` is the apply batch at ``t + min_act`` if the
+        caller has it; it is returned for the next call.
+        """
+        min_act = self._min_act_latency
+        for st, s in arrivals:
+            if st.waiting:
+                deadline = t + 1
+                self._queue.batch(deadline, RANK_APPLY).append(st)
             else:
-                clock.begin()
-                ret = rt.agent.think(ctx, s)
-                rt.c_total, rt.c_cpu = clock.end()
-            rt.c_error = None
-            if ret is not None and rt.returned is None:  # a Gym habit: actions go via ctx.act
-                rt.returned = type(ret).__name__
-        except ReplayError:
-            raise
-        except Exception as exc:  # an agent's crash loses the agent, not the run
-            rt.c_error = f"crashed: {type(exc).__name__}: {exc}"
-            rt.c_traceback = short_traceback(exc)
-
-    def _apply_due(self, deadline: int) -> None:
-        apply = self._apply
-        for rt, serial in self._due.pop(deadline):
-            if rt.thinking and rt.c_serial == serial:
-                apply(rt)
-        if self.recorder is not None:
-            self.recorder.maybe_flush()
-
-    def _apply(self, rt: AgentState) -> None:
-        """Apply ``rt``'s finished think cycle: schedule its actions and wake-ups."""
-        if not rt.c_ready:
-            rt.host.collect(rt)
-        rt.thinking = False
-        rec = self.recorder
-        if rt.c_error is None:
-            for _, raw in rt.c_actions:  # actions are JSON data, as from every host
-                if type(raw) not in JSON_ATOMS:
-                    try:
-                        rt.c_actions = [(off, to_json(a)) for off, a in rt.c_actions]
-                    except NotJSONError:
-                        rt.c_error = action_error([a for _, a in rt.c_actions])
-                    break
-        if rt.c_error is not None:
-            rt.traceback = rt.c_traceback
-            self._lose(rt, rt.c_error)
-            return
-        self.events += 1
-        start = rt.c_start
-        total = rt.c_total
-        hist = rt.hist
-        hist[total] = hist.get(total, 0) + 1
-        rt.cpu_ns += rt.c_cpu
-        acts = rt.c_actions
-        wakes = rt.c_wakes
-        if rec is not None:
-            if len(acts) == 1 and not wakes:
-                line = f'[{start},"think",{rt.jname},{total},[{acts[0][0]}],[]]'
-            else:
-                offs = ",".join([str(a[0]) for a in acts])
-                wk = ",".join([str(w) for w in wakes])
-                line = f'[{start},"think",{rt.jname},{total},[{offs}],[{wk}]]'
-            rec.buffer.append(line)
-        if acts:
-            name = rt.name
-            world = self.world
-            parse = world.parse_action
-            fixed = self._fixed_act_lat
-            push = self._q.push
-            for off, raw in acts:
-                try:
-                    action = parse(name, raw)
-                except ActionError as exc:
-                    rt.rejected += 1
-                    if rt.first_reject is None:
-                        rt.first_reject = (start + off, str(exc))
-                    self.events += 1
-                    if rec is not None:
-                        rec.add(f'[{start + off},"reject",{rt.jname},{encode(str(exc))}]')
-                    continue
-                if fixed is None:
-                    lat = world.action_latency(name, action)
-                    if lat < self._min_act:
-                        raise LatencyError(
-                            f"world {type(world).__name__}: action latency {lat} for agent "
-                            f"{name!r} is below its declared min_act_latency {self._min_act}"
-                        )
+                deadline = t + min_act
+                if due is None:
+                    due = self._queue.batch(deadline, RANK_APPLY)
+                due.append(st)
+            st.thinking = True
+            cycle = st.cycle
+            cycle.start = t
+            cycle.deadline = deadline
+            if st.host is not None:  # think on the agent's host, concurrently; collect at apply
+                cycle.serial += 1
+                st.host.submit(st, t, s, woken, sent)
+                continue
+            # In-process: think now.  The context's action and wake-up lists are the
+            # cycle's own, emptied when the previous cycle was applied.
+            ctx = st.ctx
+            ctx.now = t
+            ctx.woken = woken
+            ctx.spent = 0
+            try:
+                if st.declared:  # fixed + spent: no clock calls needed
+                    returned = st.agent.think(ctx, s)
+                    cycle.total = ctx.fixed + ctx.spent
                 else:
-                    lat = fixed
-                push(((start + off + lat) << RANK_BITS) | RANK_ACT, (rt, action))
-            rt.n_actions += len(acts)
-        if wakes:
-            earliest = start + self._min_act
-            for w in wakes:
-                self._q.push(make_key(max(w, earliest), RANK_TIMER), rt)
-        rt.busy_until = start + total
-        if rt.pending:
-            if rt.busy_until <= self.now:
-                s, woken, sent = rt.pending.popleft()
-                self._start(rt, self.now, s, woken, sent)
-            elif not rt.end_scheduled:
-                rt.end_scheduled = True
-                self._q.push(make_key(rt.busy_until, RANK_THINK_END), rt)
+                    clock = st.clock
+                    clock.begin()
+                    returned = st.agent.think(ctx, s)
+                    cycle.total, cycle.cpu_ns = clock.end()
+                if returned is not None and st.report.returned is None:
+                    st.report.returned = type(returned).__name__  # a Gym habit: act via ctx
+            except ReplayError:
+                raise
+            except Exception as exc:  # an agent's crash loses the agent, not the run
+                cycle.error = f"crashed: {type(exc).__name__}: {exc}"
+                cycle.traceback = short_traceback(exc)
+        return due
 
-    def _lose(self, rt: AgentState, reason: str) -> None:
-        if rt.lost is not None:
+    def _start_waiting(self, st: AgentState, t: int) -> None:
+        """Start ``st``'s cycle on the first sensation (or wake-up) that waits."""
+        s, woken, sent = st.waiting.popleft()
+        self._start(t, ((st, s),), woken, sent)
+
+    def _apply(self, deadline: int | None, due: Iterable[AgentState]) -> None:
+        """Apply the finished think cycles of ``due`` (agents, in start order).
+
+        For each: collect it from its host, count it, record its ``think`` line,
+        schedule its actions (each at its stamp plus its act latency) and
+        wake-ups, and start the next cycle if sensations wait.  ``deadline`` is
+        the apply batch's; ``None`` applies an agent's cycle early, at its next
+        event, which leaves a stale entry in the batch at the cycle's deadline.
+        """
+        rec = self.recorder
+        record = rec.buffer.append if rec is not None else None
+        parse = self.world.parse_action
+        fixed_latency = self._fixed_act_latency
+        batch_at = self._queue.batch
+        act_time, acts = -1, None  # the act batch last scheduled into
+        think_time, think_head = -1, ""
+        applied = 0
+        try:
+            for st in due:
+                if st.stale_deadlines and self._is_stale(st, deadline):
+                    continue
+                cycle = st.cycle
+                if not cycle.ready:
+                    st.host.collect(st)
+                st.thinking = False
+                actions = cycle.actions
+                for _, raw in actions:  # actions are JSON data, as they are from every host
+                    if type(raw) not in JSON_ATOMS:
+                        self._make_plain(cycle)
+                        break
+                if cycle.error is not None:
+                    st.report.traceback = cycle.traceback
+                    self._lose(st, cycle.error)
+                    continue
+                applied += 1
+                start = cycle.start
+                total = cycle.total
+                report = st.report
+                report.ticks[total] += 1
+                if cycle.cpu_ns:
+                    report.cpu_ns += cycle.cpu_ns
+                if record is not None:
+                    if start != think_time:  # cycles of one batch mostly share a start
+                        think_time, think_head = start, f'[{start},"think",'
+                    if len(actions) == 1 and not cycle.wakes:
+                        # ",total,[offset],[]]" repeats cycle after cycle: format it once
+                        offset = actions[0][0]
+                        if total != cycle.tail_total or offset != cycle.tail_offset:
+                            cycle.tail_total, cycle.tail_offset = total, offset
+                            cycle.tail = f",{total},[{offset}],[]]"
+                        record(f"{think_head}{st.trace_name}{cycle.tail}")
+                    else:
+                        record(self._think_line(st, cycle))
+                if actions:
+                    name = st.name
+                    for offset, raw in actions:
+                        try:
+                            action = parse(name, raw)
+                        except ActionError as exc:
+                            self._reject(st, start + offset, exc)
+                            continue
+                        at = start + offset + (
+                            fixed_latency if fixed_latency is not None
+                            else self._action_latency(name, action))
+                        if at != act_time:
+                            act_time, acts = at, batch_at(at, RANK_ACT)
+                        acts.append((st, action))
+                    report.actions += len(actions)
+                    actions.clear()
+                if cycle.wakes:
+                    self._schedule_wakes(st, cycle)
+                st.busy_until = start + total
+                if deadline is None:
+                    insort(st.stale_deadlines, cycle.deadline)
+                if st.waiting:
+                    self._after_busy_cycle(st)
+        finally:
+            self.events += applied
+        if rec is not None:
+            rec.maybe_flush()
+
+    @staticmethod
+    def _is_stale(st: AgentState, deadline: int | None) -> bool:
+        """Whether this entry of ``st`` at ``deadline`` is that of a cycle applied early.
+
+        An agent's entries come in deadline order and, at one deadline, in start
+        order, so its earliest stale deadline belongs to the first entry seen there.
+        """
+        stale = st.stale_deadlines
+        if deadline is not None and stale[0] == deadline:
+            del stale[0]
+            return True
+        return False
+
+    @staticmethod
+    def _make_plain(cycle: CycleResult) -> None:
+        """Convert a cycle's raw actions to JSON data, or fail the cycle if one is not."""
+        if cycle.error is not None:  # failed anyway
             return
-        rt.lost = reason
-        rt.pending.clear()
-        self.lost[rt.name] = reason
+        try:
+            cycle.actions[:] = [(offset, raw if type(raw) in JSON_ATOMS else to_json(raw))
+                                for offset, raw in cycle.actions]
+        except NotJSONError:
+            cycle.error = action_error([raw for _, raw in cycle.actions])
+
+    @staticmethod
+    def _think_line(st: AgentState, cycle: CycleResult) -> str:
+        """The canonical ``think`` line of a cycle: start, agent, ticks, offsets, wake-ups."""
+        offsets = ",".join([str(a[0]) for a in cycle.actions])
+        wakes = ",".join([str(w) for w in cycle.wakes])
+        return f'[{cycle.start},"think",{st.trace_name},{cycle.total},[{offsets}],[{wakes}]]'
+
+    def _reject(self, st: AgentState, t: int, exc: ActionError) -> None:
+        """``parse_action`` refused an action stamped ``t``: count and record it."""
+        report = st.report
+        report.rejected += 1
+        if report.first_reject is None:
+            report.first_reject = (t, str(exc))
         self.events += 1
         if self.recorder is not None:
-            self.recorder.add(f'[{self.now},"lost",{rt.jname},{encode(reason)}]')
-        self.world.agent_lost(rt.name, reason)
+            self.recorder.add(f'[{t},"reject",{st.trace_name},{encode(str(exc))}]')
+
+    def _action_latency(self, name: str, action: Any) -> int:
+        """The world's latency for this action, checked against its declared minimum."""
+        latency = self.world.action_latency(name, action)
+        if latency < self._min_act_latency:
+            raise LatencyError(
+                f"world {type(self.world).__name__}: action latency {latency} for agent "
+                f"{name!r} is below its declared min_act_latency {self._min_act_latency}"
+            )
+        return latency
+
+    def _schedule_wakes(self, st: AgentState, cycle: CycleResult) -> None:
+        """Timers for a cycle's wake-up requests, none before ``start + min_act``."""
+        earliest = cycle.start + self._min_act_latency
+        for w in cycle.wakes:
+            self._queue.push(max(w, earliest), RANK_TIMER, st)
+        cycle.wakes.clear()
+
+    def _after_busy_cycle(self, st: AgentState) -> None:
+        """Sensations wait for ``st``: start the next cycle now if this one is over,
+        else when it ends."""
+        if st.busy_until <= self.now:
+            self._start_waiting(st, self.now)
+        elif not st.end_scheduled:
+            st.end_scheduled = True
+            self._queue.push(st.busy_until, RANK_THINK_END, st)
+
+    def _lose(self, st: AgentState, reason: str) -> None:
+        if st.lost is not None:
+            return
+        st.lost = reason
+        st.waiting.clear()
+        self.lost[st.name] = reason
+        self.events += 1
+        if self.recorder is not None:
+            self.recorder.add(f'[{self.now},"lost",{st.trace_name},{encode(reason)}]')
+        self.world.agent_lost(st.name, reason)
 
     # ---- results ------------------------------------------------------------------
 
     def agent_metrics(self) -> dict[str, dict[str, Any]]:
         """What each agent reported with ``ctx.metric`` (the last value per name), in
         agent order; the same on every host."""
-        return {rt.name: dict(rt.ctx.metrics) for rt in self._rts}
+        return {st.name: dict(st.ctx.metrics) for st in self._states}
 
     def think_stats(self) -> dict[str, dict[str, Any]]:
         """Per-agent think-time statistics (ticks and seconds), in agent order."""
@@ -540,19 +653,21 @@ class Engine:
 
         tick = self.world.tick_seconds
         out: dict[str, dict[str, Any]] = {}
-        for rt in self._rts:
-            st = stats_from_histogram(rt.hist, tick)
-            st.update(
-                mode=rt.clock.mode,
-                actions=rt.n_actions,
-                rejected=rt.rejected,
-                dropped=rt.dropped,
-                cpu_s=rt.cpu_ns / 1e9,
-                lost=rt.lost,
-                first_reject=(None if rt.first_reject is None else
-                              {"t": rt.first_reject[0], "reason": rt.first_reject[1]}),
-                think_returned=rt.returned,
-                traceback=rt.traceback,
+        for st in self._states:
+            report = st.report
+            summary = stats_from_histogram(report.ticks, tick)
+            first_reject = report.first_reject
+            summary.update(
+                mode=st.clock.mode,
+                actions=report.actions,
+                rejected=report.rejected,
+                dropped=report.dropped,
+                cpu_s=report.cpu_ns / 1e9,
+                lost=st.lost,
+                first_reject=(None if first_reject is None else
+                              {"t": first_reject[0], "reason": first_reject[1]}),
+                think_returned=report.returned,
+                traceback=report.traceback,
             )
-            out[rt.name] = st
+            out[st.name] = summary
         return out

@@ -11,6 +11,9 @@ single push and pop.
 
 An event scheduled for a (time, rank) whose batch is already being processed
 opens a new batch, with a later sequence number, processed right after.
+
+Inside, a ``(time, rank)`` pair is one integer key (:func:`make_key`), so the
+heap compares plain ints; callers pass and get back the pair.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from typing import Any
 
 RANK_BITS = 3
 RANK_MASK = (1 << RANK_BITS) - 1
+MAX_RANK = RANK_MASK
 
 
 def make_key(t: int, rank: int) -> int:
@@ -28,39 +32,61 @@ def make_key(t: int, rank: int) -> int:
 
 
 class EventQueue:
-    """A heap of batches; see the module docstring."""
+    """A heap of batches; see the module docstring.  ``rank`` is 0 .. ``MAX_RANK``."""
 
-    __slots__ = ("heap", "open", "seq")
+    __slots__ = ("_heap", "_open", "_seq")
 
     def __init__(self) -> None:
-        self.heap: list[tuple[int, int, list[Any]]] = []
-        self.open: dict[int, list[Any]] = {}
-        self.seq = 0
+        self._heap: list[tuple[int, int, list[Any]]] = []  # (key, seq, items)
+        self._open: dict[int, list[Any]] = {}  # key -> items of its batch not yet popped
+        self._seq = 0
 
-    def batch(self, key: int) -> list[Any]:
-        """The open batch for ``key``, created (and queued) if there is none."""
-        items = self.open.get(key)
+    def batch(self, t: int, rank: int) -> list[Any]:
+        """The open batch at ``(t, rank)``, created (and queued) if there is none.
+
+        Appending to it schedules items there, one look-up for many items; it
+        stays open (the same list) until it is popped.
+        """
+        key = (t << RANK_BITS) | rank
+        items = self._open.get(key)
         if items is None:
-            items = self.open[key] = []
-            heapq.heappush(self.heap, (key, self.seq, items))
-            self.seq += 1
+            items = self._open[key] = []
+            heapq.heappush(self._heap, (key, self._seq, items))
+            self._seq += 1
         return items
 
-    def push(self, key: int, item: Any) -> None:
-        """Schedule ``item`` at ``key`` (after everything already scheduled there)."""
-        # batch() inlined: this is called for every action, on the hottest path.
-        items = self.open.get(key)
+    def push(self, t: int, rank: int, item: Any) -> None:
+        """Schedule ``item`` at ``(t, rank)``, after everything already scheduled there."""
+        # batch() inlined: a call less on a path taken for many events.
+        key = (t << RANK_BITS) | rank
+        items = self._open.get(key)
         if items is None:
-            items = self.open[key] = []
-            heapq.heappush(self.heap, (key, self.seq, items))
-            self.seq += 1
+            items = self._open[key] = []
+            heapq.heappush(self._heap, (key, self._seq, items))
+            self._seq += 1
         items.append(item)
 
-    def pop(self) -> tuple[int, list[Any]]:
-        """Remove and return the next batch ``(key, items)``; it is closed to new items."""
-        key, _, items = heapq.heappop(self.heap)
-        del self.open[key]
-        return key, items
+    def peek(self) -> tuple[int, int] | None:
+        """``(time, rank)`` of the next batch, or ``None`` if the queue is empty."""
+        if not self._heap:
+            return None
+        key = self._heap[0][0]
+        return key >> RANK_BITS, key & RANK_MASK
+
+    def pop(self) -> tuple[int, int, list[Any]]:
+        """Remove and return the next batch ``(time, rank, items)``; it is closed to
+        new items.  Raises :class:`IndexError` if the queue is empty."""
+        key, _, items = heapq.heappop(self._heap)
+        del self._open[key]
+        return key >> RANK_BITS, key & RANK_MASK, items
+
+    def scheduled(self) -> list[tuple[int, int]]:
+        """``(time, rank)`` of every queued batch, in queue order (for debugging)."""
+        return [(key >> RANK_BITS, key & RANK_MASK) for key, _, _ in sorted(self._heap)]
+
+    def __bool__(self) -> bool:
+        return bool(self._heap)
 
     def __len__(self) -> int:
-        return sum(len(items) for items in self.open.values())
+        """The number of items scheduled (not batches)."""
+        return sum(len(items) for _, _, items in self._heap)

@@ -39,8 +39,9 @@ class HostOptions:
 class Host(Protocol):
     """What the engine needs of a host."""
 
-    def start(self, agents: list[AgentState], seed: int) -> None:
-        """Launch the agents' processes (or actors) and set the agents up."""
+    def start(self, agents: list[AgentState], seed: int, tick_seconds: float) -> None:
+        """Launch the agents' processes (or actors) and set the agents up; ``seed`` is
+        the run's root seed (see :func:`agent_seed`), ``tick_seconds`` the world's tick."""
         ...
 
     def submit(self, rt: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
@@ -48,7 +49,8 @@ class Host(Protocol):
         ...
 
     def collect(self, rt: AgentState) -> None:
-        """Wait for ``rt``'s current cycle and store its result (or its error)."""
+        """Wait for ``rt``'s current cycle and store its result (or its error) with
+        :func:`store_result` or :func:`store_error`."""
         ...
 
     def close(self) -> None:
@@ -65,19 +67,21 @@ def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes:
     any); ``metrics`` the agent metrics the cycle reported (``ctx.metric``).
     """
     clock = rt.clock
+    cycle = rt.cycle
     if isinstance(clock, ReplayClock):
         rec = clock.replay_cycle(len(raw_actions))
-        rt.c_actions = [(off, a[2]) for off, a in zip(rec.offsets, raw_actions, strict=True)]
-        rt.c_total = rec.total
+        cycle.actions = [(off, a[2]) for off, a in zip(rec.offsets, raw_actions, strict=True)]
+        cycle.total = rec.total
     else:
-        rt.c_actions = [(clock.ticks_of(c, s), raw) for c, s, raw in raw_actions]
-        rt.c_total = max(clock.ticks_of(cpu_ns, spent), rt.c_actions[-1][0] if rt.c_actions else 0)
-    rt.c_wakes = list(wakes)
-    rt.c_cpu = cpu_ns
-    rt.c_error = None
-    rt.c_ready = True
-    if isinstance(returned, str) and rt.returned is None:
-        rt.returned = returned
+        cycle.actions = [(clock.ticks_of(c, s), raw) for c, s, raw in raw_actions]
+        cycle.total = max(clock.ticks_of(cpu_ns, spent),
+                          cycle.actions[-1][0] if cycle.actions else 0)
+    cycle.wakes = list(wakes)
+    cycle.cpu_ns = cpu_ns
+    cycle.error = None
+    cycle.ready = True
+    if isinstance(returned, str) and rt.report.returned is None:
+        rt.report.returned = returned
     if metrics:
         rt.ctx.metrics.update(metrics)
 
@@ -85,9 +89,9 @@ def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes:
 def store_error(rt: AgentState, reason: str, traceback: Any = None) -> None:
     """Record that ``rt``'s current cycle failed: the agent will be lost with ``reason``
     (``traceback``: the agent's own, as text, when it crashed)."""
-    rt.c_error = reason
-    rt.c_traceback = traceback if isinstance(traceback, str) else None
-    rt.c_ready = True
+    rt.cycle.error = reason
+    rt.cycle.traceback = traceback if isinstance(traceback, str) else None
+    rt.cycle.ready = True
 
 
 def agent_seed(root_seed: int, index: int) -> dict[str, Any]:
@@ -113,3 +117,16 @@ def init_spec(rt: AgentState, root_seed: int, tick_seconds: float) -> dict[str, 
         "clock": clock_spec,
         "tick_seconds": tick_seconds,
     }
+
+
+def make_host(kind: str, options: HostOptions) -> Host:
+    """A host of the given kind (imported on demand: Ray is an optional extra)."""
+    if kind == "subprocess":
+        from mpades.hosts.subprocess_host import SubprocessHost
+
+        return SubprocessHost(options)
+    if kind == "ray":
+        from mpades.hosts.ray_host import RayHost
+
+        return RayHost(options)
+    raise ValueError(f"unknown host kind {kind!r} (one of subprocess, ray)")

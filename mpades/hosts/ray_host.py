@@ -137,8 +137,8 @@ class RayHost:
         if key in self.dead:
             store_error(rt, self.dead[key])
             return
-        rt.c_ready = False
-        msg = {"type": "think", "agent": rt.name, "cycle": rt.c_serial, "time": t, "sent": sent,
+        rt.cycle.ready = False
+        msg = {"type": "think", "agent": rt.name, "cycle": rt.cycle.serial, "time": t, "sent": sent,
                "woken": woken, "sensation": sensation}
         self.pending[rt.name] = (self.actors[key].think.remote(msg), time.monotonic())
 

@@ -152,15 +152,15 @@ class SubprocessHost:
         if g.dead is not None:
             store_error(rt, g.dead)
             return
-        rt.c_ready = False
+        rt.cycle.ready = False
         g.sent_at[rt.name] = time.monotonic()
-        self._send(g, {"type": "think", "agent": rt.name, "cycle": rt.c_serial, "time": t,
+        self._send(g, {"type": "think", "agent": rt.name, "cycle": rt.cycle.serial, "time": t,
                        "sent": sent, "woken": woken, "sensation": sensation})
 
     def collect(self, rt: AgentState) -> None:
         """Wait for ``rt``'s current cycle, within the think budget."""
         g = self.by_agent[rt.name]
-        key = (rt.name, rt.c_serial)
+        key = (rt.name, rt.cycle.serial)
         deadline = g.sent_at.get(rt.name, time.monotonic()) + self.options.think_budget_s
         # Spin briefly before sleeping: a quick answer then costs no wake-up of an idle core.
         spin_until = time.perf_counter() + SPIN_S
@@ -237,7 +237,7 @@ class SubprocessHost:
             raise ProtocolError(f"unexpected {kind!r} message from the agent")
         name, cycle = msg["agent"], msg["cycle"]
         rt = g.agents.get(name)
-        if rt is None or cycle != rt.c_serial or not rt.thinking:
+        if rt is None or cycle != rt.cycle.serial or not rt.thinking:
             raise ProtocolError(f"result for {name!r} cycle {cycle!r}, which is not thinking")
         if kind == "done":
             msg["_actions"] = validate_done(msg)
