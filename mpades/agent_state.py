@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections import Counter, deque
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -94,7 +94,7 @@ class AgentReport:
                  "returned", "traceback")
 
     def __init__(self) -> None:
-        self.ticks: Counter[int] = Counter()  # think ticks -> cycles that took that long
+        self.ticks: dict[int, int] = {}  # think ticks -> cycles that took that long
         self.cpu_ns = 0
         self.actions = 0
         self.rejected = 0

@@ -370,7 +370,6 @@ class Engine:
 
     def _do_deliver(self, t: int, batch: list[tuple[AgentState, Any]]) -> None:
         sent = t - self._sense_latency
-        due = None  # the apply batch of the cycles that start now: t + min_act
         idle: list[tuple[AgentState, Any]] = []  # a run of arrivals that start at once
         for arrival in batch:
             st = arrival[0]
@@ -378,11 +377,11 @@ class Engine:
                 idle.append(arrival)
                 continue
             if idle:  # keep start order: start those before this one first
-                due = self._start(t, idle, False, sent, due)
+                self._start(t, idle, False, sent)
                 idle = []
             self._arrive(st, t, arrival[1], False, sent)
         if idle:
-            self._start(t, idle, False, sent, due)
+            self._start(t, idle, False, sent)
 
     def _do_timer(self, t: int, batch: list[AgentState]) -> None:
         for st in batch:
@@ -427,23 +426,17 @@ class Engine:
     # ---- the agent cycle ----------------------------------------------------------
 
     def _start(self, t: int, arrivals: Iterable[tuple[AgentState, Any]], woken: bool,
-               sent: int, due: list[AgentState] | None = None) -> list[AgentState] | None:
+               sent: int, deadline: int | None = None) -> None:
         """Start a think cycle at ``t`` for each free ``(agent, sensation)``, in order.
 
-        A cycle's result is due at ``t + min_act``, or at ``t + 1`` if more
-        sensations wait.  ``due`` is the apply batch at ``t + min_act`` if the
-        caller has it; it is returned for the next call.
+        The results are due at ``deadline``: by default ``t + min_act``, when
+        the first of their actions can take effect.
         """
-        min_act = self._min_act_latency
+        if deadline is None:
+            deadline = t + self._min_act_latency
+        due = self._queue.batch(deadline, RANK_APPLY)
         for st, s in arrivals:
-            if st.waiting:
-                deadline = t + 1
-                self._queue.batch(deadline, RANK_APPLY).append(st)
-            else:
-                deadline = t + min_act
-                if due is None:
-                    due = self._queue.batch(deadline, RANK_APPLY)
-                due.append(st)
+            due.append(st)
             st.thinking = True
             cycle = st.cycle
             cycle.start = t
@@ -474,12 +467,12 @@ class Engine:
             except Exception as exc:  # an agent's crash loses the agent, not the run
                 cycle.error = f"crashed: {type(exc).__name__}: {exc}"
                 cycle.traceback = short_traceback(exc)
-        return due
 
     def _start_waiting(self, st: AgentState, t: int) -> None:
-        """Start ``st``'s cycle on the first sensation (or wake-up) that waits."""
+        """Start ``st``'s cycle on the first sensation (or wake-up) that waits; with more
+        waiting, its result is due at ``t + 1``, as its next cycle may start then."""
         s, woken, sent = st.waiting.popleft()
-        self._start(t, ((st, s),), woken, sent)
+        self._start(t, ((st, s),), woken, sent, t + 1 if st.waiting else None)
 
     def _apply(self, deadline: int | None, due: Iterable[AgentState]) -> None:
         """Apply the finished think cycles of ``due`` (agents, in start order).
@@ -495,6 +488,7 @@ class Engine:
         parse = self.world.parse_action
         fixed_latency = self._fixed_act_latency
         batch_at = self._queue.batch
+        atoms = JSON_ATOMS
         act_time, acts = -1, None  # the act batch last scheduled into
         think_time, think_head = -1, ""
         applied = 0
@@ -507,10 +501,9 @@ class Engine:
                     st.host.collect(st)
                 st.thinking = False
                 actions = cycle.actions
-                for _, raw in actions:  # actions are JSON data, as they are from every host
-                    if type(raw) not in JSON_ATOMS:
-                        self._make_plain(cycle)
-                        break
+                # Actions are JSON data, as they are from every host (one test for one action).
+                if actions and (type(actions[0][1]) not in atoms or len(actions) > 1):
+                    self._make_plain(cycle)
                 if cycle.error is not None:
                     st.report.traceback = cycle.traceback
                     self._lose(st, cycle.error)
@@ -519,7 +512,11 @@ class Engine:
                 start = cycle.start
                 total = cycle.total
                 report = st.report
-                report.ticks[total] += 1
+                ticks = report.ticks
+                try:  # a plain dict: its += is a fast path, a Counter's is not
+                    ticks[total] += 1
+                except KeyError:
+                    ticks[total] = 1
                 if cycle.cpu_ns:
                     report.cpu_ns += cycle.cpu_ns
                 if record is not None:
@@ -578,7 +575,7 @@ class Engine:
     @staticmethod
     def _make_plain(cycle: CycleResult) -> None:
         """Convert a cycle's raw actions to JSON data, or fail the cycle if one is not."""
-        if cycle.error is not None:  # failed anyway
+        if cycle.error is not None or all(type(raw) in JSON_ATOMS for _, raw in cycle.actions):
             return
         try:
             cycle.actions[:] = [(offset, raw if type(raw) in JSON_ATOMS else to_json(raw))
