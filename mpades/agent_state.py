@@ -103,6 +103,25 @@ class AgentReport:
         self.returned: str | None = None  # type of the first non-None value think returned
         self.traceback: str | None = None  # of the crash that lost the agent
 
+    def summary(self, tick_seconds: float, mode: str, lost: str | None) -> dict[str, Any]:
+        """Think-time statistics (ticks and seconds) and counts, as JSON data."""
+        from mpades.profile import stats_from_histogram
+
+        out = stats_from_histogram(self.ticks, tick_seconds)
+        first = self.first_reject
+        out.update(
+            mode=mode,
+            actions=self.actions,
+            rejected=self.rejected,
+            dropped=self.dropped,
+            cpu_s=self.cpu_ns / 1e9,
+            lost=lost,
+            first_reject=None if first is None else {"t": first[0], "reason": first[1]},
+            think_returned=self.returned,
+            traceback=self.traceback,
+        )
+        return out
+
 
 class AgentState:
     """The engine's state of one agent: how it thinks, whether it is busy, what waits.

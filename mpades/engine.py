@@ -646,25 +646,5 @@ class Engine:
 
     def think_stats(self) -> dict[str, dict[str, Any]]:
         """Per-agent think-time statistics (ticks and seconds), in agent order."""
-        from mpades.profile import stats_from_histogram
-
         tick = self.world.tick_seconds
-        out: dict[str, dict[str, Any]] = {}
-        for st in self._states:
-            report = st.report
-            summary = stats_from_histogram(report.ticks, tick)
-            first_reject = report.first_reject
-            summary.update(
-                mode=st.clock.mode,
-                actions=report.actions,
-                rejected=report.rejected,
-                dropped=report.dropped,
-                cpu_s=report.cpu_ns / 1e9,
-                lost=st.lost,
-                first_reject=(None if first_reject is None else
-                              {"t": first_reject[0], "reason": first_reject[1]}),
-                think_returned=report.returned,
-                traceback=report.traceback,
-            )
-            out[st.name] = summary
-        return out
+        return {st.name: st.report.summary(tick, st.clock.mode, st.lost) for st in self._states}
