@@ -18,7 +18,10 @@ with sensations already waiting when a cycle starts needs the result by
 Every stage works on a whole batch -- the events of one tick and kind -- so
 the common case of many agents sensed at once costs one queue operation per
 stage, not per agent; the per-agent work is only the calls to the world and
-the agent and the few lines that record and schedule their results.
+the agent and the few lines that record and schedule their results.  Arrivals
+and actions travel as pairs of lists (agents, payloads), not a tuple per
+event: with ten thousand agents, millions of short-lived tuples would keep
+the garbage collector busy.
 """
 
 from __future__ import annotations
@@ -302,23 +305,23 @@ class Engine:
 
     # ---- handlers, one per event kind: each takes a whole batch -------------------
 
-    def _do_act(self, t: int, batch: list[tuple[AgentState, Any]]) -> None:
+    def _do_act(self, t: int, batch: list[tuple[list[AgentState], list[Any]]]) -> None:
         realize = self.world.realize
         rec = self.recorder
-        self.events += len(batch)
-        if rec is None:
-            for st, action in batch:
-                realize(st.name, action, t)
-            return
-        record = rec.buffer.append
+        record = rec.buffer.append if rec is not None else None
         head = f'[{t},"act",'
-        for st, action in batch:
-            if type(action) is int:  # an int is its own canonical text
-                record(f"{head}{st.trace_name},{action}]")
-            else:
-                record(f"{head}{st.trace_name},{encode(action)}]")
-            realize(st.name, action, t)
-        rec.maybe_flush()
+        for agents, actions in batch:
+            self.events += len(agents)
+            if record is None:
+                for st, action in zip(agents, actions, strict=True):
+                    realize(st.name, action, t)
+                continue
+            for st, action in zip(agents, actions, strict=True):
+                text = action if type(action) is int else encode(action)  # an int is its text
+                record(f"{head}{st.trace_name},{text}]")
+                realize(st.name, action, t)
+        if rec is not None:
+            rec.maybe_flush()
 
     def _do_world(self, t: int, batch: list[Any]) -> None:
         on_event = self.world.on_event
@@ -335,8 +338,9 @@ class Engine:
         rec = self.recorder
         record = rec.buffer.append if rec is not None else None
         head = f'[{t},"sense",'
-        arrivals: list[tuple[AgentState, Any]] = []
-        arrive = arrivals.append
+        sensed: list[AgentState] = []
+        sensations: list[Any] = []
+        add_agent, add_sensation = sensed.append, sensations.append
         for agents, handle in batch:
             if handle is not None:
                 if handle.cancelled:
@@ -353,10 +357,11 @@ class Engine:
                     s = self._plain(s, f"sense({st.name!r}, {t})")
                 if record is not None:  # an int is its own canonical text
                     record(f"{head}{st.trace_name},{s if kind is int else encode(s)}]")
-                arrive((st, s))
-        if arrivals:
-            self.events += len(arrivals)
-            self._queue.batch(t + self._sense_latency, RANK_DELIVER).extend(arrivals)
+                add_agent(st)
+                add_sensation(s)
+        if sensed:
+            self.events += len(sensed)
+            self._queue.push(t + self._sense_latency, RANK_DELIVER, (sensed, sensations))
             if rec is not None:
                 rec.maybe_flush()
 
@@ -368,20 +373,23 @@ class Engine:
         except NotJSONError:
             return to_json(value, f"world {type(self.world).__name__}: {call}")
 
-    def _do_deliver(self, t: int, batch: list[tuple[AgentState, Any]]) -> None:
+    def _do_deliver(self, t: int, batch: list[tuple[list[AgentState], list[Any]]]) -> None:
         sent = t - self._sense_latency
-        idle: list[tuple[AgentState, Any]] = []  # a run of arrivals that start at once
-        for arrival in batch:
-            st = arrival[0]
-            if not st.thinking and t >= st.busy_until and not st.waiting and st.lost is None:
-                idle.append(arrival)
-                continue
-            if idle:  # keep start order: start those before this one first
-                self._start(t, idle, False, sent)
-                idle = []
-            self._arrive(st, t, arrival[1], False, sent)
-        if idle:
-            self._start(t, idle, False, sent)
+        for agents, sensations in batch:
+            idle_from = 0  # the first of a run of idle agents, which start at once
+            for i, st in enumerate(agents):
+                if not st.thinking and t >= st.busy_until and not st.waiting and st.lost is None:
+                    continue
+                if idle_from < i:  # keep start order: start those before this one first
+                    self._start(t, zip(agents[idle_from:i], sensations[idle_from:i], strict=True),
+                                False, sent)
+                self._arrive(st, t, sensations[i], False, sent)
+                idle_from = i + 1
+            if idle_from == 0:
+                self._start(t, zip(agents, sensations, strict=True), False, sent)
+            elif idle_from < len(agents):
+                self._start(t, zip(agents[idle_from:], sensations[idle_from:], strict=True),
+                            False, sent)
 
     def _do_timer(self, t: int, batch: list[AgentState]) -> None:
         for st in batch:
@@ -489,7 +497,9 @@ class Engine:
         fixed_latency = self._fixed_act_latency
         batch_at = self._queue.batch
         atoms = JSON_ATOMS
-        act_time, acts = -1, None  # the act batch last scheduled into
+        act_time = -1  # of the act batch last scheduled into: its agents and actions
+        act_agents: list[AgentState] = []
+        act_actions: list[Any] = []
         think_time, think_head = -1, ""
         applied = 0
         try:
@@ -543,8 +553,10 @@ class Engine:
                             fixed_latency if fixed_latency is not None
                             else self._action_latency(name, action))
                         if at != act_time:
-                            act_time, acts = at, batch_at(at, RANK_ACT)
-                        acts.append((st, action))
+                            act_time, act_agents, act_actions = at, [], []
+                            batch_at(at, RANK_ACT).append((act_agents, act_actions))
+                        act_agents.append(st)
+                        act_actions.append(action)
                     report.actions += len(actions)
                     actions.clear()
                 if cycle.wakes:

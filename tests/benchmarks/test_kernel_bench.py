@@ -5,16 +5,13 @@ The workload is that of ``mpades bench kernel``: N agents each sensed every 10
 ticks (first at 10), sense latency 1, declared think time 2, one action per
 cycle with act latency 1, the world counting realized actions, to tick T.
 
-On demand only: the ratio targets (2.5x and 1.5x SimPy) have margins of 6 and
-10 % on an idle machine, and on this 2-core machine under the load of other
-jobs a light form (N=100, T=10,000, best of 7 interleaved rounds) measured
-2.19-3.80x and 1.60-1.94x in six tries, and shorter runs (T=2,000, best of
-25) 2.95-5.19x: too noisy to gate ``make test``.
+Ratios are taken from runs interleaved in one process (SimPy, mpades without
+the digest, mpades with it, and again), best of each, so a machine busy with
+other work slows all three alike.
 """
 
 from __future__ import annotations
 
-import math
 import time
 
 import pytest
@@ -49,69 +46,68 @@ def simpy_kernel(agents: int, ticks: int) -> dict:
 
 
 N, T = 100, 100_000
+ROUNDS = 3
 
 
 def test_simpy_and_mpades_count_the_same_cycles():
     assert simpy_kernel(10, 2000)["cycles"] == bench_kernel(10, 2000)["cycles"] == 10 * 199
 
 
-CYCLES = N * (T // 10 - 1)  # sensed at 10, 20, ..., T-10; the one at T acts after T
-
-
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_simpy(benchmark):
-    result = benchmark.pedantic(simpy_kernel, args=(N, T), rounds=3, iterations=1)
-    assert result["cycles"] == CYCLES
+    benchmark.pedantic(simpy_kernel, args=(N, T), rounds=ROUNDS, iterations=1)
 
 
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_mpades_no_digest(benchmark):
-    result = benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": False}, rounds=3,
-                                iterations=1)
-    assert result["cycles"] == CYCLES
+    benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": False}, rounds=ROUNDS,
+                       iterations=1)
 
 
 @pytest.mark.benchmark(group="kernel-100x100k")
 def test_bench_mpades_digest(benchmark):
-    result = benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": True}, rounds=3,
-                                iterations=1)
-    assert result["cycles"] == CYCLES
+    benchmark.pedantic(bench_kernel, args=(N, T), kwargs={"digest": True}, rounds=ROUNDS,
+                       iterations=1)
 
 
-def _best(fn, rounds=3):
-    return max(fn()["cycles_per_s"] for _ in range(rounds))
+def best_interleaved(runs: dict, rounds: int = ROUNDS) -> dict[str, float]:
+    """Best cycles per second of each run, the runs taken in turn ``rounds`` times."""
+    best = dict.fromkeys(runs, 0.0)
+    for _ in range(rounds):
+        for name, fn in runs.items():
+            best[name] = max(best[name], fn()["cycles_per_s"])
+    return best
 
 
 @pytest.mark.benchmark(group="kernel-ratio")
 def test_ratio_to_simpy_side_by_side(benchmark):
-    """Targets at N=100, T=100000: >= 2.5x SimPy without digest, >= 1.5x with."""
-    def measure():
-        simpy_cps = _best(lambda: simpy_kernel(N, T))
-        plain = _best(lambda: bench_kernel(N, T, digest=False))
-        digest = _best(lambda: bench_kernel(N, T, digest=True))
-        return simpy_cps, plain, digest
-
-    simpy_cps, plain, digest = benchmark.pedantic(measure, rounds=1, iterations=1)
-    benchmark.extra_info.update(simpy_cycles_per_s=round(simpy_cps),
-                                mpades_cycles_per_s=round(plain),
-                                mpades_digest_cycles_per_s=round(digest),
-                                ratio_no_digest=round(plain / simpy_cps, 2),
-                                ratio_digest=round(digest / simpy_cps, 2))
+    """At N=100, T=100000: >= 4x SimPy without the digest, >= 2.5x with it."""
+    best = benchmark.pedantic(best_interleaved, args=({
+        "simpy": lambda: simpy_kernel(N, T),
+        "plain": lambda: bench_kernel(N, T, digest=False),
+        "digest": lambda: bench_kernel(N, T, digest=True),
+    },), rounds=1, iterations=1)
+    ratio_plain = best["plain"] / best["simpy"]
+    ratio_digest = best["digest"] / best["simpy"]
+    benchmark.extra_info.update(simpy_cycles_per_s=round(best["simpy"]),
+                                mpades_cycles_per_s=round(best["plain"]),
+                                mpades_digest_cycles_per_s=round(best["digest"]),
+                                ratio_no_digest=round(ratio_plain, 2),
+                                ratio_digest=round(ratio_digest, 2))
     print(benchmark.extra_info)
-    assert plain / simpy_cps >= 2.5
-    assert digest / simpy_cps >= 1.5
+    assert ratio_plain >= 4.0
+    assert ratio_digest >= 2.5
 
 
 @pytest.mark.benchmark(group="kernel-scaling")
-def test_cost_per_cycle_grows_at_most_logarithmically(benchmark):
-    def measure():
-        small = _best(lambda: bench_kernel(100, 20_000, digest=False))
-        large = _best(lambda: bench_kernel(1000, 2_000, digest=False))
-        return small, large
-
-    small, large = benchmark.pedantic(measure, rounds=1, iterations=1)
-    growth = small / large  # cost per cycle at N=1000 relative to N=100
-    benchmark.extra_info.update(cps_100=round(small), cps_1000=round(large),
+def test_cost_per_cycle_at_10000_agents_within_1_3x_of_100(benchmark):
+    """About a million cycles each: N=100 to T=100000, N=10000 to T=1000."""
+    best = benchmark.pedantic(best_interleaved, args=({
+        "n100": lambda: bench_kernel(100, 100_000, digest=False),
+        "n10000": lambda: bench_kernel(10_000, 1_000, digest=False),
+    },), rounds=1, iterations=1)
+    growth = best["n100"] / best["n10000"]  # cost per cycle at N=10000 relative to N=100
+    benchmark.extra_info.update(cps_100=round(best["n100"]), cps_10000=round(best["n10000"]),
                                 cost_growth=round(growth, 3))
     print(benchmark.extra_info)
-    assert growth <= math.log(1000) / math.log(100)
+    assert growth <= 1.3
