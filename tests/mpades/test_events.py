@@ -96,3 +96,25 @@ def test_batch_appends_to_the_open_batch_until_it_is_popped():
     assert q.batch(3, 4) is items
     assert q.pop() == (3, 4, ["a", "b", "c"])
     assert q.batch(3, 4) is not items  # popped: a new batch opens
+
+
+def test_engine_step_by_step_runs_what_run_runs():
+    from mpades.bench import kernel_config
+    from mpades.canonical import Recorder
+    from mpades.engine import Engine
+    from mpades.runner import build
+
+    def engine() -> Engine:
+        prepared = build(kernel_config(3, 60))
+        return Engine(prepared.world, prepared.agents, end_time=60, recorder=Recorder())
+
+    whole = engine().run()
+    stepped = engine()
+    stepped.setup()
+    seen = []
+    while (nxt := stepped.peek()) is not None and nxt[0] <= 60:
+        seen.append(nxt)
+        stepped.step()
+    assert seen[:4] == [(10, "sense"), (11, "deliver"), (12, "apply"), (14, "act")]
+    stepped.close()
+    assert (stepped.events, stepped.recorder.hexdigest()) == (whole.events, whole.digest)
