@@ -4,13 +4,16 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from mpades.agent import Agent, ThinkContext
 from mpades.canonical import encode
 from mpades.think import DeclaredClock, ThinkClock
+
+if TYPE_CHECKING:
+    from mpades.hosts import Host
 
 PENDING_POLICIES = ("queue", "latest")
 
@@ -144,7 +147,7 @@ class AgentState:
         self.agent = entry.agent
         self.clock = entry.clock
         self.declared = isinstance(entry.clock, DeclaredClock)
-        self.host: Any = None  # set by the engine for agents not in this process
+        self.host: Host | None = None  # set by the engine for agents not in this process
         self.cycle = CycleResult()
         self.ctx = ThinkContext(entry.name, rng, None)
         self.ctx.actions = self.cycle.actions

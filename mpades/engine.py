@@ -45,12 +45,12 @@ from mpades.agent_state import (
 )
 from mpades.canonical import JSON_ATOMS, NotJSONError, Recorder, encode, to_json
 from mpades.events import EventQueue
-from mpades.hosts import HostOptions, make_host
+from mpades.hosts import Host, HostOptions, make_host
 from mpades.think import ReplayError
 from mpades.tracebacks import short_traceback
 from mpades.world import ActionError, AgentInfo, SimTime, WorldModel, validate_latencies
 
-__all__ = ["AgentEntry", "Engine", "LatencyError", "RunStats", "SchedulingError", "make_host"]
+__all__ = ["AgentEntry", "Engine", "LatencyError", "RunStats", "SchedulingError"]
 
 RANK_APPLY, RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(7)
 KIND_NAMES = ("apply", "act", "world", "sense", "think_end", "deliver", "timer")
@@ -141,7 +141,7 @@ class Engine:
         self._set_up = False
         self._finished = False
         self._host_options = host_options or HostOptions()
-        self._hosts: list[Any] = []
+        self._hosts: list[Host] = []
         self._min_act_latency = world.min_act_latency
         self._sense_latency = world.sense_latency
         # Most worlds use one act latency; skip the per-action call for them.
