@@ -44,8 +44,10 @@ def test_ray_backend_records_failures_crashes_and_timeouts(
 """
     study = write_study(tmp_path, text.replace("seeds = 6", "seeds = 1"))
     db = tmp_path / "r.sqlite"
+    # The budget covers a Ray worker's start-up too: 5 s timed the "ok" run out when the
+    # machine was loaded; 30 s still catches the run that sleeps 120 s.
     proc = mpades("experiment", "run", str(study), "--backend", "ray", "--workers", "2",
-                  "--timeout", "5", "--db", str(db), "--no-progress", env=env)
+                  "--timeout", "30", "--db", str(db), "--no-progress", env=env)
     assert proc.returncode == 0, proc.stderr
     assert "1 done now, 3 failed now" in proc.stdout
     with ResultStore(db) as store:
@@ -55,7 +57,7 @@ def test_ray_backend_records_failures_crashes_and_timeouts(
         "RuntimeError: episodes world fails on purpose at tick 300")
     assert "Traceback" in rows["mode=raises"]["traceback"]
     assert rows["mode=exits"]["error"].startswith("ray task failed: WorkerCrashedError")
-    assert rows["mode=hangs"]["error"].startswith("timed out: still running after 5 s")
+    assert rows["mode=hangs"]["error"].startswith("timed out: still running after 30 s")
 
 
 def test_a_local_ray_instance_listens_on_loopback_and_ignores_ray_address(
