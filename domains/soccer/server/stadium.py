@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass, field
+from datetime import datetime
 from time import perf_counter
 from typing import Any
 
@@ -144,10 +145,11 @@ class Stadium:
         """Start the game's logs as the server writes them (``game_logging``, ``text_logging``)
         in ``log_dir``.  Without a log folder (tests, sweeps) nothing is written."""
         p = self.params
+        start = datetime.now()  # one date for both logs' names, as the server's logger
         if p.game_logging and self.rcg is None:
-            self.rcg = RcgWriter(log_dir, p, self.player_params, self.types)
+            self.rcg = RcgWriter(log_dir, p, self.player_params, self.types, start_time=start)
         if p.text_logging and self.rcl is None:
-            self.rcl = RclWriter(log_dir, p)
+            self.rcl = RclWriter(log_dir, p, start_time=start)
 
     # ---- connecting ---------------------------------------------------------------------
 
