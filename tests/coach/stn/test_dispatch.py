@@ -11,6 +11,7 @@ from coach.stn import (
     STN,
     Dispatcher,
     DispatchError,
+    Window,
     dispatchable_form,
     johnson,
     minimal_network,
@@ -116,7 +117,7 @@ def test_the_dispatcher_enforces_order_windows_and_time():
         disp.execute(1, 6)
     assert info.value.kind == "not-enabled"
     assert disp.execute(0, 2) == []
-    assert disp.window(1) == (7, 12) or (disp.window(1).lo, disp.window(1).hi) == (7, 12)
+    assert disp.window(1) == Window(7, 12)
     with pytest.raises(DispatchError) as info:
         disp.execute(1, 6)
     assert info.value.kind == "too-early"
@@ -128,7 +129,7 @@ def test_the_dispatcher_enforces_order_windows_and_time():
     assert info.value.kind == "missed"
     assert disp.missed(13) == [1] and disp.missed(12) == []
     disp.execute(1, 12)
-    assert (disp.window(2).lo, disp.window(2).hi) == (12, 15)
+    assert disp.window(2) == Window(12, 15)
     with pytest.raises(DispatchError) as info:
         disp.execute(2, 11)
     assert info.value.kind == "time"
