@@ -4,6 +4,7 @@
 
     mpades soccer match --left TEAM --right TEAM [--coach NAME] --seed N --out DIR [--set K=V ...]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
+    mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
 """
 
 from __future__ import annotations
@@ -48,6 +49,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--set", action="append", default=[], metavar="K=V")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_script)
+
+    v = ssub.add_parser("view", help="replay a game log (.rcg) in the browser")
+    v.add_argument("game", help="an rcg v4-v6 game log, ours or rcssserver's (.rcg or .rcg.gz)")
+    v.add_argument("--port", type=int, default=0, help="local port (default: any free one)")
+    v.add_argument("--host", default="127.0.0.1", help="address to serve on (default: 127.0.0.1)")
+    v.add_argument("--no-browser", action="store_true", help="print the address, do not open it")
+    v.set_defaults(func=cmd_view)
 
 
 def _world_params(assignments: list[str], out: Path) -> dict[str, Any]:
@@ -171,4 +179,28 @@ def cmd_script(args: argparse.Namespace) -> int:
         return 0
     print(f"{Path(args.script).name}: {m['steps']} steps, play mode {m['play_mode']}, score "
           f"{m['score_l']}-{m['score_r']} -> {out}")
+    return 0
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from domains.soccer.rcg_reader import RcgError
+    from domains.soccer.viewer.server import ViewerServer
+
+    try:
+        server = ViewerServer(args.game, args.host, args.port)
+    except RcgError as exc:
+        raise UserError(str(exc)) from None
+    except OSError as exc:
+        raise UserError(f"cannot serve on {args.host}:{args.port}: {exc.strerror or exc}") from None
+    print(f"replaying {server.game} at {server.url}  (Ctrl-C to stop)", flush=True)
+    if not args.no_browser:
+        import webbrowser
+
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.server_close()
     return 0

@@ -194,19 +194,26 @@ def parse_show(line: str, play_mode: str = "", team: RcgTeam | None = None) -> R
     return RcgShow(t, ball, tuple(players), play_mode, team)
 
 
-def read_lines(raw: bytes, where: str) -> RcgLog:
-    """Parse the bytes of a game log; ``where`` names it in errors."""
+def check_header(raw: bytes, where: str) -> int:
+    """The version (4-6) of a text game log whose (uncompressed) bytes start with ``raw``;
+    raises :class:`RcgError` for JSON, binary and non-rcg data."""
     if raw[:1] == b"[":
         raise RcgError(f"{where}: JSON game logs (game_log_version -1) are not supported")
     if raw[:3] != b"ULG":
         raise RcgError(f"{where}:1: not a game log (no ULG header)")
     if raw[3:4] not in (b"4", b"5", b"6"):
         raise RcgError(f"{where}:1: binary or unknown rcg version {raw[3:4]!r}; text v4-v6 only")
+    return int(raw[3:4])
+
+
+def read_lines(raw: bytes, where: str) -> RcgLog:
+    """Parse the bytes of a game log; ``where`` names it in errors."""
+    version = check_header(raw, where)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
         text = raw.decode("latin-1")
-    log = RcgLog(version=int(raw[3:4]))
+    log = RcgLog(version=version)
     mode, team = "", None
     for number, line in enumerate(text.split("\n"), start=1):
         if number == 1 or not line.strip():

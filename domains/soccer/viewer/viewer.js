@@ -1,0 +1,641 @@
+/* The replay viewer: draws one frame (show line) of a parsed game log on a canvas and plays
+ * the game.  Everything drawn is also published in window.viewerState (field metres and
+ * degrees as in the log), and window.viewer is the page's API (load, seek, play, ...), which
+ * the controls and keys use and tests drive. */
+(function () {
+  "use strict";
+
+  const { parse, STATE, N } = window.RcgLog;
+
+  const COLORS = {
+    left: "#f7c948", leftGoalie: "#62d69b", right: "#e8505b", rightGoalie: "#a98bff",
+    leftText: "#1b1b1b", rightText: "#ffffff",
+    grassA: "#2f7a3a", grassB: "#2b7135", surround: "#245e2d", line: "rgba(255,255,255,0.88)",
+    ball: "#ffffff", outline: "rgba(10,12,16,0.75)", selected: "#4fb3ff",
+    kick: "#ffffff", tackle: "#ff9f43", catch: "#7fd6ff", collide: "#ff5f5f",
+  };
+  /* FIFA pitch (rcssserver's PITCH_* constants); the goal width comes from server_param. */
+  const PITCH = { length: 105, width: 68, penaltyLength: 16.5, penaltyWidth: 40.32, goalAreaLength: 5.5,
+    goalAreaWidth: 18.32, circle: 9.15, spot: 11, corner: 1, goalDepth: 2.44, goalWidth: 14.02 };
+  const MARGIN = 4.5;       // metres of surround drawn around the pitch
+  const PLAYER_R = 1.25;    // drawn radius in metres (a player is 0.3 m; drawn larger, as monitors do)
+  const BALL_R = 0.55;
+  const TRAIL = 12;         // frames of ball trail
+  const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
+  const STOPPED = /^(goal_|offside_|foul_|back_pass_|free_kick_fault_|catch_fault_|illegal_defense_|first_half_over|time_over|drop_ball|before_kick_off|pause|human_judge)/;
+
+  const $ = (id) => document.getElementById(id);
+  const canvas = $("field");
+  const ctx = canvas.getContext("2d");
+  const marks = $("marks");
+
+  let game = null;
+  let frame = 0;
+  let playing = false;
+  let speed = 1;
+  let acc = 0;
+  let last = 0;
+  let selected = -1;
+  const options = { cones: false, trail: true };
+  let view = { scale: 1, cx: 0, cy: 0, dpr: 1, w: 0, h: 0 };
+  let pitchLayer = null;
+  let messageItems = [];
+  let messagesShown = -1;
+
+  window.viewerState = { ready: false, error: null, loading: false };
+
+  // --- loading -------------------------------------------------------------------------------
+
+  function showError(text) {
+    $("error").textContent = text;
+    $("error").title = text;
+    if (!game) $("drop").classList.add("shown");
+    window.viewerState = { ...window.viewerState, ready: Boolean(game), error: text, loading: false };
+  }
+
+  function load(text, name) {
+    let g;
+    try {
+      g = parse(text, name);
+    } catch (exc) {
+      showError(exc.message);
+      return false;
+    }
+    game = g;
+    pitchLayer = null;
+    PITCH.goalWidth = Number(g.serverParams.goal_width) || 14.02;
+    frame = 0;
+    selected = -1;
+    pause();
+    $("error").textContent = "";
+    $("drop").classList.remove("shown");
+    $("file-name").textContent = name;
+    $("file-name").title = name;
+    document.title = `${name} · mpades replay`;
+    const seek = $("seek");
+    seek.max = String(g.frames - 1);
+    $("goto").min = String(g.time[0]);
+    $("goto").max = String(g.time[g.frames - 1]);
+    buildMessages();
+    drawMarks();
+    window.viewerState.error = null;
+    draw();
+    return true;
+  }
+
+  async function loadBytes(buffer, name) {
+    let bytes = new Uint8Array(buffer);
+    try {
+      if (bytes[0] === 0x1f && bytes[1] === 0x8b) {
+        const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
+        bytes = new Uint8Array(await new Response(stream).arrayBuffer());
+      }
+    } catch (exc) {
+      showError(`${name}: corrupt gzip data (${exc.message})`);
+      return false;
+    }
+    return load(new TextDecoder("utf-8").decode(bytes), name);
+  }
+
+  async function loadUrl(url) {
+    const name = decodeURIComponent(url.split("/").pop() || url);
+    window.viewerState.loading = true;
+    try {
+      const response = await fetch(url, { cache: "no-store" });
+      if (!response.ok) throw new Error(`HTTP ${response.status} ${response.statusText}`);
+      return await loadBytes(await response.arrayBuffer(), name);
+    } catch (exc) {
+      showError(`${name}: cannot fetch: ${exc.message}`);
+      return false;
+    } finally {
+      window.viewerState.loading = false;
+    }
+  }
+
+  async function loadFile(file) {
+    window.viewerState.loading = true;
+    try {
+      return await loadBytes(await file.arrayBuffer(), file.name);
+    } finally {
+      window.viewerState.loading = false;
+    }
+  }
+
+  // --- time ----------------------------------------------------------------------------------
+
+  function seekFrame(i) {
+    if (!game) return;
+    frame = Math.max(0, Math.min(game.frames - 1, Math.round(i)));
+    draw();
+  }
+
+  /* The first frame at or after cycle c (stoppages repeat a cycle; this is the first of them). */
+  function frameOfCycle(c) {
+    let lo = 0, hi = game.frames - 1;
+    if (c > game.time[hi]) return hi;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (game.time[mid] < c) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  }
+
+  function seekCycle(c) { if (game) seekFrame(frameOfCycle(c)); }
+  function step(d) { pause(); seekFrame(frame + d); }
+  function stepCycles(d) { if (game) { pause(); seekFrame(frameOfCycle(game.time[frame] + d)); } }
+
+  function play() {
+    if (!game) return;
+    if (frame >= game.frames - 1) frame = 0;
+    playing = true;
+    acc = 0;
+    last = performance.now();
+    requestAnimationFrame(tick);
+    draw();
+  }
+  function pause() {
+    const was = playing;
+    playing = false;
+    if (was && game) draw();
+  }
+  function toggle() { if (playing) pause(); else play(); }
+
+  function setSpeed(s) {
+    speed = Number(s) || 1;
+    $("speed").value = String(speed);
+    if (game) draw();
+  }
+  function faster(d) {
+    let k = SPEEDS.indexOf(speed);
+    if (k < 0) k = 2;
+    setSpeed(SPEEDS[Math.max(0, Math.min(SPEEDS.length - 1, k + d))]);
+  }
+
+  function tick(now) {
+    if (!playing || !game) return;
+    acc += (now - last) * speed;
+    last = now;
+    const period = Number(game.serverParams.simulator_step) || 100;
+    if (acc >= period) {
+      const n = Math.floor(acc / period);
+      acc -= n * period;
+      frame = Math.min(game.frames - 1, frame + n);
+      if (frame >= game.frames - 1) playing = false;
+      draw();
+    }
+    if (playing) requestAnimationFrame(tick);
+  }
+
+  // --- geometry ------------------------------------------------------------------------------
+
+  function layout() {
+    const dpr = window.devicePixelRatio || 1;
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+      pitchLayer = null;
+    }
+    const scale = Math.min(w / (PITCH.length + 2 * MARGIN + 2 * PITCH.goalDepth), h / (PITCH.width + 2 * MARGIN));
+    view = { scale, cx: w / 2, cy: h / 2, dpr, w, h };
+  }
+
+  /* Canvas CSS pixels of field point (x, y): the field's y grows downwards, as on screen. */
+  function toScreen(x, y) { return [view.cx + x * view.scale, view.cy + y * view.scale]; }
+
+  /* Device pixels of a field point in the canvas bitmap (for reading what was drawn). */
+  function fieldToCanvas(x, y) {
+    const [sx, sy] = toScreen(x, y);
+    return { x: sx * view.dpr, y: sy * view.dpr, scale: view.scale * view.dpr };
+  }
+
+  // --- drawing -------------------------------------------------------------------------------
+
+  function drawPitch() {
+    const layer = document.createElement("canvas");
+    layer.width = canvas.width;
+    layer.height = canvas.height;
+    const c = layer.getContext("2d");
+    c.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
+    c.fillStyle = COLORS.surround;
+    c.fillRect(0, 0, view.w, view.h);
+    const L = PITCH.length / 2, W = PITCH.width / 2, s = view.scale;
+    const stripes = 18, edge = 1.5;  // mowing stripes over the pitch and a strip beyond its lines
+    for (let k = 0; k < stripes; k++) {
+      const [x0, y0] = toScreen(-L + (k * PITCH.length) / stripes, -W - edge);
+      c.fillStyle = k % 2 ? COLORS.grassA : COLORS.grassB;
+      c.fillRect(x0, y0, (PITCH.length / stripes) * s + 0.5, (PITCH.width + 2 * edge) * s);
+    }
+    c.strokeStyle = COLORS.line;
+    c.lineWidth = Math.max(1.2, 0.12 * s);
+    const rect = (x0, y0, x1, y1) => {
+      const [a, b] = toScreen(x0, y0), [d, e] = toScreen(x1, y1);
+      c.strokeRect(a, b, d - a, e - b);
+    };
+    const arc = (x, y, r, a0, a1) => {
+      const [sx, sy] = toScreen(x, y);
+      c.beginPath(); c.arc(sx, sy, r * s, a0, a1); c.stroke();
+    };
+    const dot = (x, y, r) => {
+      const [sx, sy] = toScreen(x, y);
+      c.beginPath(); c.arc(sx, sy, Math.max(1.5, r * s), 0, 2 * Math.PI); c.fillStyle = COLORS.line; c.fill();
+    };
+    rect(-L, -W, L, W);
+    c.beginPath();
+    c.moveTo(...toScreen(0, -W)); c.lineTo(...toScreen(0, W)); c.stroke();
+    arc(0, 0, PITCH.circle, 0, 2 * Math.PI);
+    dot(0, 0, 0.25);
+    for (const side of [-1, 1]) {
+      const gx = side * L;
+      rect(Math.min(gx, gx - side * PITCH.penaltyLength), -PITCH.penaltyWidth / 2,
+        Math.max(gx, gx - side * PITCH.penaltyLength), PITCH.penaltyWidth / 2);
+      rect(Math.min(gx, gx - side * PITCH.goalAreaLength), -PITCH.goalAreaWidth / 2,
+        Math.max(gx, gx - side * PITCH.goalAreaLength), PITCH.goalAreaWidth / 2);
+      dot(gx - side * PITCH.spot, 0, 0.25);
+      // the penalty arc: the part of the 9.15 m circle round the spot outside the area
+      const a = Math.acos((PITCH.penaltyLength - PITCH.spot) / PITCH.circle);
+      if (side < 0) arc(gx + PITCH.spot, 0, PITCH.circle, -a, a);
+      else arc(gx - PITCH.spot, 0, PITCH.circle, Math.PI - a, Math.PI + a);
+      for (const cy of [-1, 1]) {
+        const a0 = side < 0 ? (cy < 0 ? 0 : -Math.PI / 2) : (cy < 0 ? Math.PI / 2 : Math.PI);
+        arc(gx, cy * W, PITCH.corner, a0, a0 + Math.PI / 2);
+      }
+      // the goal: net behind the line, posts at its mouth
+      const g = PITCH.goalWidth / 2;
+      const [nx0, ny0] = toScreen(side < 0 ? gx - PITCH.goalDepth : gx, -g);
+      c.fillStyle = "rgba(235,240,245,0.28)";
+      c.fillRect(nx0, ny0, PITCH.goalDepth * s, 2 * g * s);
+      c.save();
+      c.strokeStyle = "rgba(255,255,255,0.35)";
+      c.lineWidth = 1;
+      for (let k = 1; k < 10; k++) {
+        const yy = -g + (2 * g * k) / 10;
+        c.beginPath(); c.moveTo(...toScreen(gx, yy)); c.lineTo(...toScreen(gx - side * -PITCH.goalDepth, yy)); c.stroke();
+      }
+      c.restore();
+      rect(Math.min(gx, gx + side * PITCH.goalDepth), -g, Math.max(gx, gx + side * PITCH.goalDepth), g);
+      for (const py of [-g, g]) dot(gx, py, 0.3);
+    }
+    return layer;
+  }
+
+  function playerRadius() { return Math.max(5, PLAYER_R * view.scale); }
+  function ballRadius() { return Math.max(3.5, BALL_R * view.scale); }
+
+  function fillCircle(x, y, r, fill, stroke, width) {
+    const [sx, sy] = toScreen(x, y);
+    ctx.beginPath();
+    ctx.arc(sx, sy, r, 0, 2 * Math.PI);
+    if (fill) { ctx.fillStyle = fill; ctx.fill(); }
+    if (stroke) { ctx.strokeStyle = stroke; ctx.lineWidth = width; ctx.stroke(); }
+  }
+
+  function colorOf(j, goalie) {
+    const left = j < 11;
+    if (goalie) return left ? COLORS.leftGoalie : COLORS.rightGoalie;
+    return left ? COLORS.left : COLORS.right;
+  }
+
+  function drawPlayer(j, p) {
+    const s = view.scale;
+    const r = playerRadius();
+    const [sx, sy] = toScreen(p.x, p.y);
+    if (!p.enabled) {
+      ctx.globalAlpha = 0.35;
+      fillCircle(p.x, p.y, r, null, "#c8ced6", 1.5);
+      ctx.globalAlpha = 1;
+      return;
+    }
+    const bodyRad = (p.body * Math.PI) / 180;
+    const faceRad = ((p.body + p.neck) * Math.PI) / 180;
+    if (options.cones || j === selected) {
+      const reach = Math.min(view.w, view.h) * 0.18;
+      const half = ((p.viewWidth / 2) * Math.PI) / 180;
+      ctx.beginPath();
+      ctx.moveTo(sx, sy);
+      ctx.arc(sx, sy, reach, faceRad - half, faceRad + half);
+      ctx.closePath();
+      ctx.fillStyle = j === selected ? "rgba(79,179,255,0.16)" : "rgba(255,255,255,0.07)";
+      ctx.fill();
+    }
+    // what the player is doing this cycle
+    const st = p.state;
+    const ring = st & STATE.TACKLE ? COLORS.tackle : st & STATE.CATCH ? COLORS.catch
+      : st & STATE.KICK ? COLORS.kick : st & (STATE.PLAYER_COLLIDE | STATE.BALL_COLLIDE | STATE.POST_COLLIDE) ? COLORS.collide : null;
+    if (ring) fillCircle(p.x, p.y, r + Math.max(2, 0.3 * s), null, ring, Math.max(1.5, 0.16 * s));
+    if (j === selected) fillCircle(p.x, p.y, r + Math.max(4, 0.6 * s), null, COLORS.selected, 2);
+    // body: a nose on the rim; face (body + neck): a line out of the rim
+    ctx.beginPath();
+    ctx.moveTo(sx + Math.cos(bodyRad) * (r + Math.max(4, 0.55 * s)), sy + Math.sin(bodyRad) * (r + Math.max(4, 0.55 * s)));
+    ctx.lineTo(sx + Math.cos(bodyRad + 0.5) * r * 0.92, sy + Math.sin(bodyRad + 0.5) * r * 0.92);
+    ctx.lineTo(sx + Math.cos(bodyRad - 0.5) * r * 0.92, sy + Math.sin(bodyRad - 0.5) * r * 0.92);
+    ctx.closePath();
+    ctx.fillStyle = "rgba(15,18,22,0.85)";
+    ctx.fill();
+    ctx.beginPath();
+    ctx.moveTo(sx + Math.cos(faceRad) * r, sy + Math.sin(faceRad) * r);
+    ctx.lineTo(sx + Math.cos(faceRad) * (r + Math.max(7, 1.3 * s)), sy + Math.sin(faceRad) * (r + Math.max(7, 1.3 * s)));
+    ctx.strokeStyle = "rgba(255,255,255,0.85)";
+    ctx.lineWidth = Math.max(1, 0.09 * s);
+    ctx.stroke();
+    fillCircle(p.x, p.y, r, colorOf(j, p.goalie), COLORS.outline, Math.max(1, 0.1 * s));
+    ctx.fillStyle = j < 11 ? COLORS.leftText : COLORS.rightText;
+    ctx.font = `700 ${Math.round(r * 1.0)}px system-ui, "DejaVu Sans", sans-serif`;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    ctx.fillText(String(p.unum), sx, sy + r * 0.05);
+    if (st & (STATE.YELLOW_CARD | STATE.RED_CARD)) {
+      ctx.fillStyle = st & STATE.RED_CARD ? "#ff2d2d" : "#ffe14d";
+      ctx.fillRect(sx + r * 0.6, sy - r * 1.35, r * 0.45, r * 0.62);
+    }
+    if (!Number.isNaN(p.pointX)) {
+      const [px, py] = toScreen(p.pointX, p.pointY);
+      ctx.save();
+      ctx.setLineDash([4, 4]);
+      ctx.strokeStyle = "rgba(255,255,255,0.6)";
+      ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.moveTo(sx, sy); ctx.lineTo(px, py); ctx.stroke();
+      ctx.restore();
+    }
+  }
+
+  function playerAt(k, j) {
+    const g = game, at = k * N + j;
+    return {
+      side: j < 11 ? "l" : "r", unum: (j % 11) + 1, x: g.x[at], y: g.y[at], vx: g.vx[at], vy: g.vy[at],
+      body: g.body[at], neck: g.neck[at], state: g.state[at], type: g.type[at],
+      enabled: g.state[at] !== 0, goalie: (g.state[at] & STATE.GOALIE) !== 0,
+      viewQuality: g.viewQuality[at] ? "h" : "l", viewWidth: g.viewWidth[at],
+      stamina: g.stamina[at], effort: g.effort[at], recovery: g.recovery[at],
+      capacity: Number.isNaN(g.capacity[at]) ? null : g.capacity[at],
+      pointX: g.pointX[at], pointY: g.pointY[at],
+    };
+  }
+
+  function draw() {
+    if (!game) return;
+    layout();
+    if (!pitchLayer) pitchLayer = drawPitch();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(pitchLayer, 0, 0);
+    ctx.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
+    const k = frame, g = game;
+    const players = [];
+    for (let j = 0; j < N; j++) players.push(playerAt(k, j));
+    // disabled players first (they stand off the pitch), then the rest, the selected one last
+    const order = [...players.keys()].sort((a, b) => (players[a].enabled - players[b].enabled) || ((a === selected) - (b === selected)));
+    for (const j of order) drawPlayer(j, players[j]);
+    const bx = g.ball[4 * k], by = g.ball[4 * k + 1];
+    if (options.trail) {
+      ctx.lineCap = "round";
+      for (let t = Math.max(1, k - TRAIL + 1); t <= k; t++) {
+        const [x0, y0] = toScreen(g.ball[4 * (t - 1)], g.ball[4 * (t - 1) + 1]);
+        const [x1, y1] = toScreen(g.ball[4 * t], g.ball[4 * t + 1]);
+        ctx.strokeStyle = `rgba(255,255,255,${(0.5 * (t - (k - TRAIL))) / TRAIL})`;
+        ctx.lineWidth = Math.max(1, 0.2 * view.scale);
+        ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+      }
+    }
+    fillCircle(bx, by, ballRadius(), COLORS.ball, "rgba(0,0,0,0.8)", Math.max(1, 0.08 * view.scale));
+    publish(players);
+  }
+
+  // --- the panels and the published state ------------------------------------------------------
+
+  function clock(cycle) {
+    const seconds = Math.floor((cycle * (Number(game.serverParams.simulator_step) || 100)) / 1000);
+    return `${String(Math.floor(seconds / 60)).padStart(2, "0")}:${String(seconds % 60).padStart(2, "0")}`;
+  }
+
+  function modeClass(name) {
+    if (name === "play_on") return "play_on";
+    if (name.startsWith("goal_") && !name.startsWith("goal_kick")) return "goal";
+    return STOPPED.test(name) ? "stop" : "";
+  }
+
+  function publish(players) {
+    const g = game, k = frame;
+    const cycle = g.time[k];
+    let first = k;
+    while (first > 0 && g.time[first - 1] === cycle) first -= 1;
+    const mode = g.playModes[g.mode[k]].name;
+    const team = g.teams[g.team[k]];
+    $("team-l").textContent = team.left || "—";
+    $("team-r").textContent = team.right || "—";
+    $("score-l").textContent = String(team.scoreL);
+    $("score-r").textContent = String(team.scoreR);
+    const pm = $("play-mode");
+    pm.textContent = mode ? mode.replace(/_/g, " ") : "–";
+    pm.className = `mode ${modeClass(mode)}`;
+    $("clock").textContent = clock(cycle);
+    $("cycle").textContent = String(cycle);
+    $("stoppage").textContent = k > first ? ` (+${k - first})` : "";
+    $("penalties").textContent = team.penalties
+      ? `penalties ${team.penalties[0]}/${team.penalties[0] + team.penalties[1]} – ${team.penalties[2]}/${team.penalties[2] + team.penalties[3]}` : "";
+    $("seek").value = String(k);
+    if (document.activeElement !== $("goto")) $("goto").value = String(cycle);
+    $("play-icon").setAttribute("d", playing ? "M6 4h4v16H6zM14 4h4v16h-4z" : "M7 4v16l13-8z");
+    const shown = updateMessages(cycle);
+    updatePlayerInfo(players);
+    window.viewerState = {
+      ready: true, error: null, loading: false, file: g.name, version: g.version,
+      frames: g.frames, frame: k, cycle, stoppage: k - first, firstCycle: g.time[0], lastCycle: g.time[g.frames - 1],
+      playMode: mode, teams: [team.left, team.right], score: [team.scoreL, team.scoreR], penalties: team.penalties,
+      playing, speed, options: { ...options }, selected,
+      ball: { x: g.ball[4 * k], y: g.ball[4 * k + 1], vx: g.ball[4 * k + 2], vy: g.ball[4 * k + 3] },
+      players,
+      messages: g.messages.slice(0, shown).filter((m) => !m.text.startsWith("(team_graphic")).map((m) => ({ ...m })),
+      canvas: { width: canvas.width, height: canvas.height, dpr: view.dpr, scale: view.scale,
+        playerRadius: playerRadius() * view.dpr, ballRadius: ballRadius() * view.dpr },
+    };
+  }
+
+  function classify(text) {
+    if (text.startsWith("(result")) return ["result", "result"];
+    if (text.startsWith("(referee")) return ["referee", "referee"];
+    if (text.startsWith("(coach") || text.startsWith("(online_coach") || text.startsWith("(say")) return ["coach", "coach"];
+    return ["", ""];
+  }
+
+  function buildMessages() {
+    const list = $("messages");
+    list.textContent = "";
+    messageItems = [];
+    messagesShown = -1;
+    let graphics = 0;
+    for (const m of game.messages) {
+      if (m.text.startsWith("(team_graphic")) { graphics += 1; messageItems.push(null); continue; }
+      const li = document.createElement("li");
+      const [cls, who] = classify(m.text);
+      li.className = `${cls} future`;
+      const t = document.createElement("span");
+      t.className = "t";
+      t.textContent = String(m.time);
+      li.append(t);
+      if (who) {
+        const w = document.createElement("span");
+        w.className = "who";
+        w.textContent = who;
+        li.append(w);
+      }
+      li.append(document.createTextNode(m.text));
+      li.addEventListener("click", () => seekCycle(m.time));
+      list.append(li);
+      messageItems.push(li);
+    }
+    const n = messageItems.filter(Boolean).length;
+    $("msg-count").textContent = n ? `(${n}${graphics ? `, ${graphics} team-graphic tiles hidden` : ""})` : "";
+    if (!n) {
+      const li = document.createElement("li");
+      li.className = "empty";
+      li.textContent = "This log has no msg lines (referee, coach and player messages are logged with record_messages on).";
+      list.append(li);
+    }
+  }
+
+  /* Marks the messages up to `cycle` as past; returns how many are. */
+  function updateMessages(cycle) {
+    const msgs = game.messages;
+    let lo = 0, hi = msgs.length;
+    while (lo < hi) { const mid = (lo + hi) >> 1; if (msgs[mid].time <= cycle) lo = mid + 1; else hi = mid; }
+    if (lo !== messagesShown) {
+      let lastPast = null;
+      messageItems.forEach((li, i) => {
+        if (!li) return;
+        li.classList.toggle("future", i >= lo);
+        if (i < lo) lastPast = li;
+      });
+      if (lastPast) lastPast.scrollIntoView({ block: "nearest" });
+      messagesShown = lo;
+    }
+    return lo;
+  }
+
+  function updatePlayerInfo(players) {
+    const box = $("player-info");
+    if (selected < 0) { box.textContent = "Click a player to follow their state."; return; }
+    const p = players[selected];
+    const flags = Object.entries(STATE).filter(([, bit]) => p.state & bit).map(([name]) => name.toLowerCase()).join(" ");
+    const rows = [
+      ["player", `${p.side === "l" ? "left" : "right"} ${p.unum}${p.goalie ? " (goalie)" : ""}, type ${p.type}`],
+      ["position", `${p.x.toFixed(2)}, ${p.y.toFixed(2)}`],
+      ["velocity", `${p.vx.toFixed(3)}, ${p.vy.toFixed(3)}`],
+      ["body / neck", `${p.body.toFixed(1)}° / ${p.neck.toFixed(1)}°`],
+      ["view", `${p.viewQuality === "h" ? "high" : "low"}, ${p.viewWidth}°`],
+      ["stamina", `${p.stamina.toFixed(0)}${p.capacity === null ? "" : ` (capacity ${p.capacity.toFixed(0)})`}`],
+      ["effort / recovery", `${p.effort.toFixed(3)} / ${p.recovery.toFixed(3)}`],
+      ["state", flags || "disabled"],
+    ];
+    const table = document.createElement("table");
+    for (const [a, b] of rows) {
+      const tr = table.insertRow();
+      tr.insertCell().textContent = a;
+      tr.insertCell().textContent = b;
+    }
+    box.replaceChildren(table);
+  }
+
+  /* Goals (and halves) on the seek bar. */
+  function drawMarks() {
+    const w = marks.clientWidth, h = marks.clientHeight, dpr = window.devicePixelRatio || 1;
+    marks.width = Math.round(w * dpr);
+    marks.height = Math.round(h * dpr);
+    const c = marks.getContext("2d");
+    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    c.clearRect(0, 0, w, h);
+    if (!game || game.frames < 2) return;
+    const pad = 8;
+    const xOf = (k) => pad + ((w - 2 * pad) * k) / (game.frames - 1);
+    let prev = null;
+    for (let k = 0; k < game.frames; k++) {
+      const team = game.teams[game.team[k]];
+      if (prev && (team.scoreL !== prev.scoreL || team.scoreR !== prev.scoreR)) {
+        c.fillStyle = team.scoreL !== prev.scoreL ? COLORS.left : COLORS.right;
+        c.fillRect(xOf(k) - 1.5, 2, 3, 7);
+      }
+      prev = team;
+      const mode = game.playModes[game.mode[k]].name;
+      if (k > 0 && game.mode[k] !== game.mode[k - 1] && mode === "first_half_over") {
+        c.fillStyle = "rgba(255,255,255,0.5)";
+        c.fillRect(xOf(k) - 0.5, h - 9, 1, 7);
+      }
+    }
+  }
+
+  // --- input ---------------------------------------------------------------------------------
+
+  function pick(ev) {
+    if (!game) return;
+    const rect = canvas.getBoundingClientRect();
+    const x = (ev.clientX - rect.left - view.cx) / view.scale, y = (ev.clientY - rect.top - view.cy) / view.scale;
+    let best = -1, bestD = (PLAYER_R * 1.6) ** 2;
+    for (let j = 0; j < N; j++) {
+      const at = frame * N + j;
+      const d = (game.x[at] - x) ** 2 + (game.y[at] - y) ** 2;
+      if (d < bestD) { best = j; bestD = d; }
+    }
+    select(best);
+  }
+
+  function select(j) { selected = j; draw(); }
+
+  function onKey(ev) {
+    const target = ev.target;
+    if (target && (target.tagName === "INPUT" && target.type === "number" || target.tagName === "SELECT")) return;
+    if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
+    const k = ev.key;
+    const handled = {
+      " ": () => toggle(),
+      ArrowRight: () => (ev.shiftKey ? stepCycles(10) : step(1)),
+      ArrowLeft: () => (ev.shiftKey ? stepCycles(-10) : step(-1)),
+      PageDown: () => stepCycles(100),
+      PageUp: () => stepCycles(-100),
+      Home: () => step(-Infinity),
+      End: () => step(Infinity),
+      "]": () => faster(1),
+      "[": () => faster(-1),
+      "+": () => faster(1),
+      "-": () => faster(-1),
+      v: () => setOption("cones", !options.cones),
+      t: () => setOption("trail", !options.trail),
+      o: () => $("file-input").click(),
+      Escape: () => select(-1),
+    }[k.length === 1 ? k.toLowerCase() : k];
+    if (handled) {
+      ev.preventDefault();
+      handled();
+    }
+  }
+
+  function setOption(name, value) { options[name] = value; draw(); }
+
+  $("btn-play").addEventListener("click", (e) => { toggle(); e.currentTarget.blur(); });
+  $("btn-back").addEventListener("click", (e) => { step(-1); e.currentTarget.blur(); });
+  $("btn-fwd").addEventListener("click", (e) => { step(1); e.currentTarget.blur(); });
+  $("btn-start").addEventListener("click", (e) => { step(-Infinity); e.currentTarget.blur(); });
+  $("btn-end").addEventListener("click", (e) => { step(Infinity); e.currentTarget.blur(); });
+  $("seek").addEventListener("input", (e) => { const k = Number(e.target.value); pause(); seekFrame(k); });
+  $("speed").addEventListener("change", (e) => { setSpeed(e.target.value); e.target.blur(); });
+  $("goto").addEventListener("change", (e) => { const c = Number(e.target.value); pause(); seekCycle(c); e.target.blur(); });
+  $("file-input").addEventListener("change", (e) => { if (e.target.files[0]) loadFile(e.target.files[0]); e.target.value = ""; });
+  canvas.addEventListener("click", pick);
+  document.addEventListener("keydown", onKey);
+
+  const drop = $("drop");
+  document.addEventListener("dragover", (e) => { e.preventDefault(); drop.classList.add("over"); });
+  document.addEventListener("dragleave", (e) => { if (!e.relatedTarget) drop.classList.remove("over"); });
+  document.addEventListener("drop", (e) => {
+    e.preventDefault();
+    drop.classList.remove("over");
+    const file = e.dataTransfer && e.dataTransfer.files[0];
+    if (file) loadFile(file);
+  });
+
+  new ResizeObserver(() => { if (game) { draw(); drawMarks(); } }).observe($("pitch"));
+
+  window.viewer = { load, loadBytes, loadUrl, loadFile, seekFrame, seekCycle, step, play, pause, toggle, setSpeed,
+    setOption, select, fieldToCanvas, colors: { ...COLORS } };
+
+  const url = new URLSearchParams(location.search).get("rcg");
+  if (url) loadUrl(url); else drop.classList.add("shown");
+})();
