@@ -113,16 +113,17 @@ class Dispatcher:
     ``inf`` for none), usually :func:`dispatchable_form` or a minimal network.
     A point is *enabled* once every point it must follow has run: ``q`` with
     ``graph[p, q] < 0`` (``X[q]`` comes before ``X[p]``), and ``q < p`` with
-    ``graph[p, q] = graph[q, p] = 0`` (simultaneous points run in index order).  :meth:`execute` records a point's
-    time and propagates it to the point's neighbours only -- ``O(n)`` per
-    execution; on a dispatchable graph that is all it takes to keep every later
-    window exact.  Time never goes back: executions are in non-decreasing time,
+    ``graph[p, q] = graph[q, p] = 0`` (simultaneous points run in index order), and
+    ``q`` with ``waits[p, q]`` if given (a caller's extra precedences, such as a
+    distributed executor's).  :meth:`execute` records a point's time and
+    propagates it to the point's neighbours only -- ``O(n)`` per execution; on a
+    dispatchable graph that is all it takes to keep every later window exact.  Time never goes back: executions are in non-decreasing time,
     none before ``start``.  Windows are checked with slack ``tol`` (absolute), so
     float rounding in the propagated bounds never closes a window.
     """
 
     def __init__(self, graph: np.ndarray, names: Sequence[str] | None = None, start: float = -INF,
-                 tol: float = 1e-9):
+                 tol: float = 1e-9, waits: np.ndarray | None = None):
         self.tol = tol
         self.graph = np.asarray(graph, dtype=float)
         self.n = self.graph.shape[0]
@@ -136,7 +137,7 @@ class Dispatcher:
         # only a rigid component's leader (its lowest index at offset 0) keeps the
         # component's other edges, so the rest must not run before it
         together = (self.graph == 0) & (self.graph.T == 0) & np.tri(self.n, k=-1, dtype=bool)
-        waits = ((self.graph < 0) | together) & off
+        waits = ((self.graph < 0) | together | (False if waits is None else waits)) & off
         self._waits_for = [np.flatnonzero(waits[p]) for p in range(self.n)]
         self._out = [np.flatnonzero(np.isfinite(self.graph[p]) & off[p]) for p in range(self.n)]
         self._in = [np.flatnonzero(np.isfinite(self.graph[:, p]) & off[p]) for p in range(self.n)]
@@ -197,9 +198,17 @@ class Dispatcher:
             raise DispatchError("missed", f"{name} at {t:g}: its window closed at {self.hi[p]:g}")
         if t < self.lo[p] - self.tol:
             raise DispatchError("too-early", f"{name} at {t:g}: its window opens at {self.lo[p]:g}")
+        return self.record(p, t)
+
+    def record(self, p: int, t: float) -> list[int]:
+        """Record that ``p`` ran at ``t`` (learned, perhaps late) and propagate, without checks.
+
+        For points executed elsewhere: ``t`` may lie before :attr:`now`.  Returns the
+        points whose windows are now closed, as :meth:`execute` does.
+        """
         self.times[p] = t
-        self.now = t
+        self.now = max(self.now, t)
         out, inn = self._out[p], self._in[p]
         np.minimum.at(self.hi, out, t + self.graph[p, out])  # X[q] <= t + w(p, q)
         np.maximum.at(self.lo, inn, t - self.graph[inn, p])  # X[q] >= t - w(q, p)
-        return self.missed(t)
+        return self.missed(self.now)
