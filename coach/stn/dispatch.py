@@ -90,7 +90,8 @@ class DispatchError(Exception):
 
     ``"not-enabled"`` (a point it must follow has not run), ``"too-early"`` (before
     its window opens), ``"missed"`` (after its window closed), ``"executed"``
-    (already run), ``"time"`` (earlier than an execution already made).
+    (already run), ``"time"`` (earlier than an execution already made); callers
+    such as :class:`coach.mastn.PlanExecutor` add their own (``"aborted"``, ``"not-own"``).
     """
 
     def __init__(self, kind: str, message: str):
