@@ -85,12 +85,15 @@ def sense_body(params: ServerParams, state: GameState, i: int) -> dict[str, Any]
 
 
 def sense_bodies(params: ServerParams, state: GameState, players: list[int],
-                 collisions: np.ndarray | None = None) -> list[dict[str, Any]]:
+                 collisions: np.ndarray | None = None, text: list[bool] | None = None
+                 ) -> list[dict[str, Any] | str]:
     """The ``sense_body`` of each of ``players`` now (one pass over the state's arrays).
 
     ``collisions`` (per player, state bits) replaces ``state.flags`` for the collision
     report: the server keeps its collision flags until after ``sense_body``, while the
-    step's ``resetState`` clears the rcg state bits before it is sent.
+    step's ``resetState`` clears the rcg state bits before it is sent.  Players
+    whose ``text`` entry (indexed by player) is true get the message's text, as
+    :func:`~domains.soccer.protocol.render.render` prints the dict; the others the dict.
     """
     s = state
     t = s.time
@@ -104,7 +107,7 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
     tackle_l, foul_l = s.tackle_cycles.tolist(), s.foul_cycles.tolist()
     red_l, yellow_l = s.red.tolist(), s.yellow.tolist()
     fdist_l, fdir_l = s.focus_dist.tolist(), s.focus_dir.tolist()
-    out = []
+    out: list[dict[str, Any] | str] = []
     for i in players:
         body, neck = body_l[i], neck_l[i]
         vx, vy = vel_l[i]
@@ -115,31 +118,52 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
             ty = float(s.arm_target[i, 1] - s.pos[i, 1])
             c, sn = math.cos(-(body + neck)), math.sin(-(body + neck))
             rx, ry = tx * c - ty * sn, tx * sn + ty * c  # Vector2D::rotate(-orientation)
-            arm_dist = as_shown(round(math.sqrt(rx * rx + ry * ry) * 10.0) * 0.1)
+            arm_dist = round(math.sqrt(rx * rx + ry * ry) * 10.0) * 0.1
             arm_dir = int(round(_head(rx, ry) * RAD2DEG * 10.0) * 0.1)
         target = attention_l[i]
         flags = flags_l[i]
+        quality = "high" if quality_l[i] == QUALITY_HIGH else "low"
+        width = VIEW_WIDTH_NAMES[width_l[i]]
+        speed = round(math.sqrt(vx * vx + vy * vy) / 0.01) * 0.01
+        speed_dir = int(normalize(_head(vx, vy) - body - neck) * RAD2DEG)
+        head_angle = int(neck * RAD2DEG)
+        card = "red" if red_l[i] else "yellow" if yellow_l[i] > 0 else "none"
+        collided = [name for bit, name in _COLLISIONS if flags & bit]
+        if text is not None and text[i]:
+            focus = "none" if target < 0 else f"{side_char(side_of(target))} {unum_of(target)}"
+            out.append(
+                f"(sense_body {t} (view_mode {quality} {width})"
+                f" (stamina {stamina_l[i]:g} {effort_l[i]:g} {capacity_l[i]:g})"
+                f" (speed {speed:g} {speed_dir}) (head_angle {head_angle})"
+                + "".join([f" ({name} {counts[k]})" for name, k in _BODY_COUNT_COLUMNS])
+                + f" (arm (movable {int(movable[i])}) (expires {int(expires[i])})"
+                f" (target {arm_dist:g} {arm_dir}) (count {counts[C_POINTTO]}))"
+                f" (focus (target {focus}) (count {counts[C_ATTENTIONTO]}))"
+                f" (tackle (expires {tackle_l[i]}) (count {counts[C_TACKLE]}))"
+                f" (collision{''.join([' (' + c + ')' for c in collided]) or ' none'})"
+                f" (foul (charged {foul_l[i]}) (card {card}))"
+                f" (focus_point {fdist_l[i]:g} {fdir_l[i] * RAD2DEG:g}))")
+            continue
         out.append({
             "type": "sense_body",
             "time": t,
-            "view_quality": "high" if quality_l[i] == QUALITY_HIGH else "low",
-            "view_width": VIEW_WIDTH_NAMES[width_l[i]],
+            "view_quality": quality,
+            "view_width": width,
             "stamina": as_shown(stamina_l[i]),
             "effort": as_shown(effort_l[i]),
             "capacity": as_shown(capacity_l[i]),
-            "speed": as_shown(round(math.sqrt(vx * vx + vy * vy) / 0.01) * 0.01),
-            "speed_dir": int(normalize(_head(vx, vy) - body - neck) * RAD2DEG),
-            "head_angle": int(neck * RAD2DEG),
+            "speed": as_shown(speed),
+            "speed_dir": speed_dir,
+            "head_angle": head_angle,
             "counts": {name: counts[k] for name, k in _BODY_COUNT_COLUMNS},
-            "arm": {"movable": int(movable[i]), "expires": int(expires[i]), "dist": arm_dist,
-                    "dir": arm_dir, "count": counts[C_POINTTO]},
+            "arm": {"movable": int(movable[i]), "expires": int(expires[i]),
+                    "dist": as_shown(arm_dist), "dir": arm_dir, "count": counts[C_POINTTO]},
             "focus": {"side": None if target < 0 else side_char(side_of(target)),
                       "unum": None if target < 0 else unum_of(target),
                       "count": counts[C_ATTENTIONTO]},
             "tackle": {"expires": tackle_l[i], "count": counts[C_TACKLE]},
-            "collision": [name for bit, name in _COLLISIONS if flags & bit],
-            "foul": {"charged": foul_l[i],
-                     "card": "red" if red_l[i] else "yellow" if yellow_l[i] > 0 else "none"},
+            "collision": collided,
+            "foul": {"charged": foul_l[i], "card": card},
             "focus_point": {"dist": as_shown(fdist_l[i]), "dir": as_shown(fdir_l[i] * RAD2DEG)},
         })
     return out

@@ -11,6 +11,7 @@ ball, in player order.
 
 from __future__ import annotations
 
+import cmath
 import math
 from typing import TYPE_CHECKING
 
@@ -41,7 +42,7 @@ class Collisions:
     hooks: TouchHooks
     _size: np.ndarray
     _limits_key: bytes
-    _limits: tuple[np.ndarray, np.ndarray]
+    _limits: np.ndarray
 
     if TYPE_CHECKING:  # provided by Physics and CommandEffects
 
@@ -64,105 +65,119 @@ class Collisions:
         self._collide()
 
     def _collide(self) -> None:
+        # Detection is one numpy comparison over all 23 x 23 pairs (squared distances, as the
+        # server's distance2 < (size + size)^2); the pairs that overlap are resolved in plain
+        # Python in the server's order: ball-player pairs by player, then player pairs (i < j),
+        # each pair's proposals added to both objects, whose new position is their mean.
         s = self.state
-        size = self._size
         zpos = self._z(s.pos)
-        players = zpos[:N_PLAYERS]
-        ball_limit, pair_limit = self._collision_limits()
+        limit2 = self._collision_limits()
         if s.ball_catcher >= 0:
-            ball_limit = ball_limit.copy()
-            ball_limit[s.ball_catcher] = -1.0
-        collided = None
+            limit2 = limit2.copy()
+            limit2[s.ball_catcher, BALL] = -1.0
+        size: list[float] = []
+        collided = [False] * 23
+        play_on = s.play_mode == PlayMode.play_on
+        column = zpos[:, None]
         for _ in range(10):
-            ball_hit = np.abs(players - zpos[BALL]) < ball_limit
-            pair_hit = np.abs(players[:, None] - players[None, :]) < pair_limit
-            any_ball, any_pair = ball_hit.any(), pair_hit.any()
-            if not any_ball and not any_pair:
+            gap = column - zpos
+            first, second = np.nonzero(gap.real * gap.real + gap.imag * gap.imag < limit2)
+            if not first.size:
                 break
-            if collided is None:
-                collided = np.zeros(23, dtype=bool)
-            total = np.zeros(23, dtype=np.complex128)
-            count = np.zeros(23)
-            if any_ball:
-                hit = np.flatnonzero(ball_hit)
-                s.flags[hit] |= BALL_TO_PLAYER | BALL_COLLIDE
-                for i in hit.tolist():
-                    self.hooks.ball_touched(i)
-                ball = zpos[BALL]
-                if s.play_mode == PlayMode.play_on:
-                    ball_new, player_new = self._separate_pairs(np.full(hit.size, BALL), hit)
-                    total[BALL] += ball_new.sum()
-                else:  # only the player is pushed off the ball, which stays (but counts as collided)
-                    b2p = zpos[hit] - ball
-                    for k in np.flatnonzero(b2p == 0).tolist():
-                        b2p[k] = np.exp(1j * self._uniform(-math.pi, math.pi))
-                    player_new = ball + b2p * ((size[BALL] + size[hit] + EPS) / np.maximum(np.abs(b2p), EPS))
-                    total[BALL] += ball * hit.size
-                count[BALL] += hit.size
-                total[hit] += player_new
-                count[hit] += 1
-            if any_pair:
-                first, second = np.nonzero(pair_hit)
-                s.flags[first] |= PLAYER_COLLIDE
-                s.flags[second] |= PLAYER_COLLIDE
-                a_new, b_new = self._separate_pairs(first, second)
-                who = np.concatenate([first, second])
-                where = np.concatenate([a_new, b_new])
-                total[:N_PLAYERS] += np.bincount(who, where.real, N_PLAYERS)
-                total[:N_PLAYERS] += 1j * np.bincount(who, where.imag, N_PLAYERS)
-                count[:N_PLAYERS] += np.bincount(who, minlength=N_PLAYERS)
-            moved = count > 0
-            zpos[moved] = total[moved] / count[moved]
-            collided |= moved
-        if collided is not None:
+            size = size or self._size.tolist()
+            pos = zpos.tolist()
+            total = [0j] * 23
+            count = [0] * 23
+            between = []
+            for i, j in zip(first.tolist(), second.tolist(), strict=True):
+                if j == BALL:
+                    self._touch_ball(pos, size, i, play_on, total, count)
+                else:
+                    between.append((i, j))
+            flags = s.flags
+            for i, j in between:
+                flags[i] |= PLAYER_COLLIDE
+                flags[j] |= PLAYER_COLLIDE
+                a_new, b_new = self._separate(pos, size, i, j)
+                total[i] += a_new
+                total[j] += b_new
+                count[i] += 1
+                count[j] += 1
+            for k in range(23):
+                if count[k]:
+                    zpos[k] = total[k] / count[k]
+                    collided[k] = True
+        if size:
             s.vel[collided] *= -0.1
 
-    def _collision_limits(self) -> tuple[np.ndarray, np.ndarray]:
-        """Touching distances ball–player (22,) and player–player (22, 22; i < j), -1 where no pair.
+    def _touch_ball(self, pos: list[complex], size: list[float], i: int, play_on: bool,
+                    total: list[complex], count: list[int]) -> None:
+        """Player ``i`` on the ball: both apart in play_on, else only the player pushed off it."""
+        s = self.state
+        s.flags[i] |= BALL_TO_PLAYER | BALL_COLLIDE
+        self.hooks.ball_touched(i)
+        ball = pos[BALL]
+        if play_on:
+            ball_new, player_new = self._separate(pos, size, BALL, i)
+        else:  # the ball stays (but counts as collided)
+            b2p = pos[i] - ball
+            if b2p == 0:
+                b2p = cmath.exp(1j * self._uniform(-math.pi, math.pi))
+            length = math.sqrt(b2p.real * b2p.real + b2p.imag * b2p.imag)
+            ball_new, player_new = ball, ball + b2p * ((size[BALL] + size[i] + EPS) / max(length, EPS))
+        total[BALL] += ball_new
+        total[i] += player_new
+        count[BALL] += 1
+        count[i] += 1
 
-        Cached until the enabled players or their sizes change.
+    def _collision_limits(self) -> np.ndarray:
+        """Squared touching distances (23, 23): players i < j, player i and the ball in column 22.
+
+        -1 where no pair (the lower triangle, disabled players); cached until the
+        enabled players or their sizes change.
         """
         s = self.state
         key = s.enabled.tobytes() + self._size.tobytes()
         if key != self._limits_key:
             on, size = s.enabled, self._size
-            self._limits = (
-                np.where(on, size[BALL] + size[:N_PLAYERS], -1.0),
-                np.where(_UPPER & on[:, None] & on[None, :],
-                         size[:N_PLAYERS, None] + size[None, :N_PLAYERS], -1.0),
-            )
+            limits = np.full((23, 23), -1.0)
+            limits[:N_PLAYERS, :N_PLAYERS] = np.where(
+                _UPPER & on[:, None] & on[None, :],
+                (size[:N_PLAYERS, None] + size[None, :N_PLAYERS]) ** 2, -1.0)
+            limits[:N_PLAYERS, BALL] = np.where(on, (size[BALL] + size[:N_PLAYERS]) ** 2, -1.0)
+            self._limits = limits
             self._limits_key = key
         return self._limits
 
-    def _separate_pairs(self, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``Stadium::calcCollisionPos`` for the pairs (a[k], b[k]) at once (complex positions).
+    def _separate(self, pos: list[complex], size: list[float], a: int, b: int
+                  ) -> tuple[complex, complex]:
+        """``Stadium::calcCollisionPos`` for the pair (a, b): their new positions.
 
-        Each pair is placed (sum of sizes)/2 + EPS either side of its midpoint
+        The pair is placed (sum of sizes)/2 + EPS either side of its midpoint
         (at a random angle if they coincide), then pushed apart by 0.01 % steps
         (at most 10) while rounding still leaves them overlapping.
         """
-        zpos, size = self._z(self.state.pos), self._size
-        pa, pb = zpos[a], zpos[b]
+        pa, pb = pos[a], pos[b]
         mid = (pa + pb) / 2.0
         ma, mb = pa - mid, pb - mid
         sum_size = size[a] + size[b]
         half = sum_size / 2.0 + EPS
-        ra, rb = np.abs(ma), np.abs(mb)
-        ma *= half / np.maximum(ra, EPS)
-        mb *= half / np.maximum(rb, EPS)
-        same = (pa == pb) | ((ra < EPS) & (rb < EPS))
-        for k in np.flatnonzero(same).tolist():
+        # lengths as the server's PVector::r(), sqrt(x*x + y*y)
+        ra = math.sqrt(ma.real * ma.real + ma.imag * ma.imag)
+        rb = math.sqrt(mb.real * mb.real + mb.imag * mb.imag)
+        ma *= half / max(ra, EPS)
+        mb *= half / max(rb, EPS)
+        if pa == pb or (ra < EPS and rb < EPS):
             ang = self._uniform(-math.pi, math.pi)
-            ma[k] = half[k] * np.exp(1j * ang)
-            mb[k] = half[k] * np.exp(1j * normalize(ang + math.pi))
+            ma = half * cmath.exp(1j * ang)
+            mb = half * cmath.exp(1j * normalize(ang + math.pi))
         apos, bpos = mid + ma, mid + mb
         limit = sum_size * sum_size
         for _ in range(10):
             gap = apos - bpos
-            short = gap.real * gap.real + gap.imag * gap.imag < limit
-            if not short.any():
+            if gap.real * gap.real + gap.imag * gap.imag >= limit:
                 break
-            ma = np.where(short, ma * 1.0001, ma)
-            mb = np.where(short, mb * 1.0001, mb)
+            ma *= 1.0001
+            mb *= 1.0001
             apos, bpos = mid + ma, mid + mb
         return apos, bpos

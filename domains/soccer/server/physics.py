@@ -165,7 +165,7 @@ class Physics(CommandEffects, Collisions):
         self._neg_randp = -self._randp
         self._views: dict[int, np.ndarray] = {}
         self._limits_key = b""
-        self._limits = (np.empty(0), np.empty(0))
+        self._limits = np.empty(0)
         # each leg's dash direction rate and unit vector (relative to the body), set by dash_leg
         self._leg_rate = np.zeros((N_PLAYERS, 2))
         self._leg_unit = np.ones((N_PLAYERS, 2), dtype=np.complex128)

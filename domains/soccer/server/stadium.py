@@ -43,6 +43,7 @@ from domains.soccer.server.state import (
     C_MOVE,
     GOALIE,
     LEFT,
+    N_PLAYERS,
     N_TEAM,
     RIGHT,
     SIDES,
@@ -474,9 +475,13 @@ class Stadium(OnlineCoachDesk):
         out: dict[tuple[str, int], list[Any]] = {}
         v0 = perf_counter()
         listening = [i for i, c in self.players.items() if not c.silent and s.enabled[i]]
-        bodies = dict(zip(listening, sense_bodies(self.params, s, listening, self._step_flags),
-                          strict=True))
-        sees = self.vision.see_all() if listening else []
+        # text clients get the see and sense_body texts built straight from the state's arrays
+        text = [False] * N_PLAYERS
+        for i, c in self.players.items():
+            text[i] = c.protocol == "text"
+        bodies = dict(zip(listening, sense_bodies(self.params, s, listening, self._step_flags,
+                                                  text), strict=True))
+        sees = self.vision.see_all(text) if listening else []
         vision_s = perf_counter() - v0
         for i, client in self.players.items():
             msgs, client.outbox = client.outbox, []
@@ -490,7 +495,7 @@ class Stadium(OnlineCoachDesk):
                 if see is not None:
                     data.append(see)
             if client.protocol == "text":
-                msgs.extend(render.render(d) for d in data)
+                msgs.extend(d if isinstance(d, str) else render.render(d) for d in data)
             else:
                 msgs.extend(data)
             out[("player", i)] = msgs

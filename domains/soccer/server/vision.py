@@ -163,6 +163,39 @@ def _assemble(b: _Batch, nv: int) -> list[list[dict[str, Any]]]:
     return rows
 
 
+def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
+    """Each viewer's objects as the text :func:`~domains.soccer.protocol.render.render` prints
+    for :func:`_assemble`'s dicts, built straight from the batch (text clients skip the dicts)."""
+    rows: list[list[str]] = [[] for _ in range(nv)]
+    action, goalie, teams = b.action, b.goalie, b.teams
+    for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, body, head, point, point_of in zip(
+            b.viewer, b.obj, b.seen, b.no_chg, b.no_team, b.dist, b.deg, b.dchg, b.achg, b.body,
+            b.head, b.point, b.point_of, strict=True):
+        if not seen:
+            rows[j].append(f"(({_BEHIND_NAMES[o]}) {dist:g} {deg})")
+        elif o < I_P0:
+            if no_chg:
+                rows[j].append(f"(({_NAMES[o]}) {dist:g} {deg})")
+            else:
+                rows[j].append(f"(({_NAMES[o]}) {dist:g} {deg} {dchg:g} {achg:g})")
+        elif no_team:
+            rows[j].append(f"((p) {dist:g} {deg})")
+        else:
+            p = o - I_P0
+            if no_chg:
+                text = f'((p "{teams[j][p]}") {dist:g} {deg}'
+            else:
+                goalie_word = " goalie" if goalie[p] else ""
+                text = (f'((p "{teams[j][p]}" {p % N_TEAM + 1}{goalie_word}) {dist:g} {deg}'
+                        f" {dchg:g} {achg:g} {body} {head}")
+            if point_of:
+                text += f" {point}"
+            if action[p] is not None:
+                text += " " + action[p]
+            rows[j].append(text + ")")
+    return rows
+
+
 class Vision:
     """The visual sensor of every player and the online coach's global view.
 
@@ -236,17 +269,22 @@ class Vision:
         self.send_count[due] = 0
         return due
 
-    def see_all(self) -> list[dict[str, Any] | None]:
+    def see_all(self, text: list[bool] | None = None) -> list[dict[str, Any] | str | None]:
         """This cycle's see of every player (``None`` when not due or not enabled).
 
-        Call once per cycle, right after the step: it advances the schedule.
+        Players whose ``text`` entry is true get the see's text (as
+        :func:`~domains.soccer.protocol.render.render` prints the dict), the others
+        the structured dict.  Call once per cycle, right after the step: it
+        advances the schedule.
         """
         due = self.advance()
-        out: list[dict[str, Any] | None] = [None] * N_PLAYERS
-        viewers = np.flatnonzero(due)
-        if len(viewers):
-            for i, see in zip(viewers.tolist(), self.observe(viewers), strict=True):
-                out[i] = see
+        out: list[dict[str, Any] | str | None] = [None] * N_PLAYERS
+        viewers = np.flatnonzero(due).tolist()
+        if not viewers:
+            return out
+        as_text = [False] * len(viewers) if text is None else [text[i] for i in viewers]
+        for i, see in zip(viewers, self.observe(viewers, as_text), strict=True):
+            out[i] = see
         return out
 
     def see(self, i: int) -> dict[str, Any] | None:
@@ -264,8 +302,12 @@ class Vision:
 
     # ---- the computation ------------------------------------------------------------------------
 
-    def observe(self, viewers: np.ndarray | list[int]) -> list[dict[str, Any]]:
-        """The sees of ``viewers`` now, regardless of the schedule (one batch)."""
+    def observe(self, viewers: np.ndarray | list[int], as_text: list[bool] | None = None
+                ) -> list[dict[str, Any] | str]:
+        """The sees of ``viewers`` now, regardless of the schedule (one batch).
+
+        Each as the structured dict, or as its text where ``as_text`` says so.
+        """
         s, prm = self.state, self.params
         v = np.asarray(viewers, dtype=np.int64)
         nv = len(v)
@@ -374,10 +416,22 @@ class Vision:
             goalie=s.goalie.tolist(),
             teams=[own[0] if SIDES[i] == LEFT else own[1] for i in v.tolist()],
         )
-        objects = _assemble(b, nv)
-        for row, lines in zip(objects, self._lines(me, face), strict=True):
-            row.extend(lines)
-        return [{"type": "see", "time": s.time, "objects": row} for row in objects]
+        lines = self._lines(me, face)
+        if not as_text or not any(as_text):
+            return [{"type": "see", "time": s.time, "objects": row + row_lines}
+                    for row, row_lines in zip(_assemble(b, nv), lines, strict=True)]
+        texts = _assemble_text(b, nv)
+        dicts = _assemble(b, nv) if not all(as_text) else None
+        out: list[dict[str, Any] | str] = []
+        for j, row_lines in enumerate(lines):
+            if as_text[j]:
+                parts = texts[j]
+                parts.extend(f"(({o['name']}) {o['dist']:g} {o['dir']})" for o in row_lines)
+                out.append(" ".join([f"(see {s.time}", *parts]) + ")")
+            else:
+                assert dicts is not None
+                out.append({"type": "see", "time": s.time, "objects": dicts[j] + row_lines})
+        return out
 
     def _gaussian(self, rows, oo, d, f, radial, noisy, dist, dchg):
         """Gaussian see (v19 ``(gaussian_see)``) for the pairs ``rows``: distance

@@ -1,4 +1,5 @@
-"""The senses over 300 cycles of real physics: every message renders and parses back exactly."""
+"""The senses over 300 cycles of real physics: every message renders and parses back exactly,
+and the texts built straight from the arrays for text clients are the rendered dicts."""
 
 from __future__ import annotations
 
@@ -60,8 +61,21 @@ def test_300_cycles_of_play_round_trip_through_text():
         physics.reset_state_flags()
         messages = [audio.referee("play_on")] if s.time % 50 == 0 else []
         messages += [h for i in range(N_PLAYERS) for h in audio.deliver(i)]
-        messages += sense_bodies(params, s, list(range(N_PLAYERS)), collisions=collisions)
-        messages += [see for see in vision.see_all() if see is not None]
+        bodies = sense_bodies(params, s, list(range(N_PLAYERS)), collisions=collisions)
+        assert sense_bodies(params, s, list(range(N_PLAYERS)), collisions=collisions,
+                            text=[True] * N_PLAYERS) == [render(b) for b in bodies]
+        messages += bodies
+        before = vision.rng.bit_generator.state
+        sees = vision.see_all()
+        viewers = [i for i, see in enumerate(sees) if see is not None]
+        after = vision.rng.bit_generator.state
+        vision.rng.bit_generator.state = before  # the same draws again, half as texts
+        as_text = [k % 2 == s.time % 2 for k in range(len(viewers))]
+        again = vision.observe(viewers, as_text)
+        assert vision.rng.bit_generator.state == after
+        for i, text, see in zip(viewers, as_text, again, strict=True):
+            assert see == (render(sees[i]) if text else sees[i])
+        messages += [sees[i] for i in viewers]
         messages += [vision.see_global(side=LEFT)] + audio.deliver_coach(LEFT)
         for m in messages:
             assert parse(render(m)) == m, render(m)
