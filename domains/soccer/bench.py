@@ -2,7 +2,8 @@
 
 Plays one game (6000 cycles by default: two halves of ``half_time``) with
 noise on and the ``.rcg``/``.rcl`` written to a temporary folder, and reports
-cycles per second of wall time and the time per cycle spent in the server's
+cycles per second of wall time (and the process's CPU time, which a loaded
+machine inflates less), and the time per cycle spent in the server's
 parts: physics, referee, vision (see, sense_body, see_global), messages
 (hearing, rendering, delivering to agents) and logs, plus the rest (the
 kernel and the agents' thinking).
@@ -45,10 +46,10 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
         prepared = build(config)
         engine = Engine(prepared.world, prepared.agents, end_time=config.end_time, seed=seed,
                         recorder=Recorder() if digest else None)
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         stats = engine.run()
         engine.close()
-        wall = time.perf_counter() - start
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         soccer: SoccerWorld = prepared.world  # type: ignore[assignment]
         assert soccer.stadium is not None
         steps = soccer.metrics()["steps"]
@@ -57,7 +58,7 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
     parts = {k: round(1e6 * v / steps, 1) for k, v in timing.items()}
     parts["kernel_and_agents"] = round(1e6 * (wall - sum(timing.values())) / steps, 1)
     return {
-        "cycles": cycles, "steps": steps, "wall_s": round(wall, 3),
+        "cycles": cycles, "steps": steps, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
         "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts,
         "digest": stats.digest, "score": [soccer.metrics()["score_l"], soccer.metrics()["score_r"]],
     }
@@ -69,7 +70,8 @@ def cmd_bench_soccer(args: argparse.Namespace) -> int:
         print(json.dumps(result, indent=2))
         return 0
     print(f"soccer: {result['steps']} steps ({result['cycles']} cycles) in {result['wall_s']} s "
-          f"= {result['cycles_per_s']} cycles/s, score {result['score'][0]}-{result['score'][1]}")
+          f"({result['cpu_s']} s of CPU) = {result['cycles_per_s']} cycles/s, "
+          f"score {result['score'][0]}-{result['score'][1]}")
     for part, us in result["us_per_cycle"].items():
         print(f"  {part:18} {us:8.1f} us/cycle")
     return 0

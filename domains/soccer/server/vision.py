@@ -163,33 +163,51 @@ def _assemble(b: _Batch, nv: int) -> list[list[dict[str, Any]]]:
     return rows
 
 
+#: the text of each shown distance k * 0.1 m (k < 1300 covers every seen object) and direction
+_DIST_TEXT = tuple(format(k / 10.0, "g") for k in range(1300))
+_DEG_TEXT = tuple(str(d) for d in range(-180, 181))
+_SEEN_HEAD = tuple(f"(({name}) " for name in _NAMES)
+_BEHIND_HEAD = tuple(f"(({name}) " for name in _BEHIND_NAMES)
+
+
+def _number_texts(values: list[float]) -> list[str]:
+    """``%g`` of each shown distance, from the table where it is a whole number of 0.1 m."""
+    out = []
+    for x in values:
+        k = round(x * 10.0)
+        out.append(_DIST_TEXT[k] if 0 <= k < 1300 and k / 10.0 == x else format(x, "g"))
+    return out
+
+
 def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
     """Each viewer's objects as the text :func:`~domains.soccer.protocol.render.render` prints
     for :func:`_assemble`'s dicts, built straight from the batch (text clients skip the dicts)."""
     rows: list[list[str]] = [[] for _ in range(nv)]
     action, goalie, teams = b.action, b.goalie, b.teams
-    for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, body, head, point, point_of in zip(
-            b.viewer, b.obj, b.seen, b.no_chg, b.no_team, b.dist, b.deg, b.dchg, b.achg, b.body,
-            b.head, b.point, b.point_of, strict=True):
+    dist_text = _number_texts(b.dist)
+    deg_text = [_DEG_TEXT[d + 180] for d in b.deg]  # rint of a normalised angle: in [-180, 180]
+    for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, n in zip(
+            b.viewer, b.obj, b.seen, b.no_chg, b.no_team, dist_text, deg_text, b.dchg, b.achg,
+            range(len(dist_text)), strict=True):
         if not seen:
-            rows[j].append(f"(({_BEHIND_NAMES[o]}) {dist:g} {deg})")
+            rows[j].append(f"{_BEHIND_HEAD[o]}{dist} {deg})")
         elif o < I_P0:
             if no_chg:
-                rows[j].append(f"(({_NAMES[o]}) {dist:g} {deg})")
+                rows[j].append(f"{_SEEN_HEAD[o]}{dist} {deg})")
             else:
-                rows[j].append(f"(({_NAMES[o]}) {dist:g} {deg} {dchg:g} {achg:g})")
+                rows[j].append(f"{_SEEN_HEAD[o]}{dist} {deg} {dchg:g} {achg:g})")
         elif no_team:
-            rows[j].append(f"((p) {dist:g} {deg})")
+            rows[j].append(f"((p) {dist} {deg})")
         else:
             p = o - I_P0
             if no_chg:
-                text = f'((p "{teams[j][p]}") {dist:g} {deg}'
+                text = f'((p "{teams[j][p]}") {dist} {deg}'
             else:
                 goalie_word = " goalie" if goalie[p] else ""
-                text = (f'((p "{teams[j][p]}" {p % N_TEAM + 1}{goalie_word}) {dist:g} {deg}'
-                        f" {dchg:g} {achg:g} {body} {head}")
-            if point_of:
-                text += f" {point}"
+                text = (f'((p "{teams[j][p]}" {p % N_TEAM + 1}{goalie_word}) {dist} {deg}'
+                        f" {dchg:g} {achg:g} {b.body[n]} {b.head[n]}")
+            if b.point_of[n]:
+                text += f" {b.point[n]}"
             if action[p] is not None:
                 text += " " + action[p]
             rows[j].append(text + ")")
