@@ -21,6 +21,7 @@ the text shows, so ``parse(render(x)) == x``.
 from __future__ import annotations
 
 import math
+import operator
 from typing import Any
 
 import numpy as np
@@ -48,6 +49,9 @@ from domains.soccer.server.state import (
 __all__ = ["sense_body", "sense_bodies", "arm_state", "arm_rel_dir"]
 
 _BODY_COUNT_COLUMNS = tuple((name, COUNT_NAMES.index(name)) for name in SENSE_BODY_COUNTS)
+#: the command counts' part of the text, and the counts it prints in order
+_COUNTS_TEXT = "".join(f" ({name} %d)" for name in SENSE_BODY_COUNTS)
+_counts_in_order = operator.itemgetter(*(k for _, k in _BODY_COUNT_COLUMNS))
 _COLLISIONS = ((BALL_COLLIDE, "ball"), (PLAYER_COLLIDE, "player"), (POST_COLLIDE, "post"))
 
 
@@ -97,7 +101,7 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
     """
     s = state
     t = s.time
-    pointing, movable, expires = arm_state(params, s)
+    pointing, movable, expires = (a.tolist() for a in arm_state(params, s))
     body_l, neck_l = s.body_committed.tolist(), s.neck_committed.tolist()
     vel_l, counts_l = s.vel.tolist(), s.counts.tolist()
     stamina_l, effort_l, capacity_l = s.stamina.tolist(), s.effort.tolist(), s.capacity.tolist()
@@ -135,8 +139,8 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
                 f"(sense_body {t} (view_mode {quality} {width})"
                 f" (stamina {stamina_l[i]:g} {effort_l[i]:g} {capacity_l[i]:g})"
                 f" (speed {speed:g} {speed_dir}) (head_angle {head_angle})"
-                + "".join([f" ({name} {counts[k]})" for name, k in _BODY_COUNT_COLUMNS])
-                + f" (arm (movable {int(movable[i])}) (expires {int(expires[i])})"
+                + _COUNTS_TEXT % _counts_in_order(counts)
+                + f" (arm (movable {movable[i]}) (expires {expires[i]})"
                 f" (target {arm_dist:g} {arm_dir}) (count {counts[C_POINTTO]}))"
                 f" (focus (target {focus}) (count {counts[C_ATTENTIONTO]}))"
                 f" (tackle (expires {tackle_l[i]}) (count {counts[C_TACKLE]}))"

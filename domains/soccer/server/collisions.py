@@ -100,21 +100,47 @@ class Collisions:
             if len(between) >= self.batch_pairs:
                 total, count = self._push_apart_batch(zpos.copy(), first, second, total, count)
             else:
-                flags = s.flags
-                for i, j in between:
-                    flags[i] |= PLAYER_COLLIDE
-                    flags[j] |= PLAYER_COLLIDE
-                    a_new, b_new = self._separate(pos, size, i, j)
-                    total[i] += a_new
-                    total[j] += b_new
-                    count[i] += 1
-                    count[j] += 1
+                self._push_apart(pos, size, between, total, count)
             for k in range(23):
                 if count[k]:
                     zpos[k] = total[k] / count[k]
                     collided[k] = True
         if size:
             s.vel[collided] *= -0.1
+
+    def _push_apart(self, pos: list[complex], size: list[float], between: list[tuple[int, int]],
+                    total: list[complex], count: list[int]) -> None:
+        """The player pairs' proposals added to ``total``: :meth:`_separate` inlined (the hot loop)."""
+        flags = self.state.flags
+        sqrt = math.sqrt
+        for a, b in between:
+            flags[a] |= PLAYER_COLLIDE
+            flags[b] |= PLAYER_COLLIDE
+            pa, pb = pos[a], pos[b]
+            mid = (pa + pb) / 2.0
+            ma, mb = pa - mid, pb - mid
+            sum_size = size[a] + size[b]
+            half = sum_size / 2.0 + EPS
+            ra = sqrt(ma.real * ma.real + ma.imag * ma.imag)
+            rb = sqrt(mb.real * mb.real + mb.imag * mb.imag)
+            if pa == pb or (ra < EPS and rb < EPS):
+                apos, bpos = self._separate(pos, size, a, b)
+            else:
+                ma *= half / (ra if ra > EPS else EPS)
+                mb *= half / (rb if rb > EPS else EPS)
+                apos, bpos = mid + ma, mid + mb
+                limit = sum_size * sum_size
+                for _ in range(10):
+                    gap = apos - bpos
+                    if gap.real * gap.real + gap.imag * gap.imag >= limit:
+                        break
+                    ma *= 1.0001
+                    mb *= 1.0001
+                    apos, bpos = mid + ma, mid + mb
+            total[a] += apos
+            total[b] += bpos
+            count[a] += 1
+            count[b] += 1
 
     def _push_apart_batch(self, z: np.ndarray, first: np.ndarray, second: np.ndarray,
                           total: list[complex], count: list[int]) -> tuple[list[complex], list[int]]:

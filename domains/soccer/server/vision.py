@@ -117,6 +117,7 @@ class _Batch:
     no_chg: list[bool]
     no_team: list[bool]
     dist: list[float]
+    dist_k: list[int] | None  # dist as whole 0.1 m (None for Gaussian sees)
     deg: list[int]
     dchg: list[float]
     achg: list[float]
@@ -170,13 +171,11 @@ _SEEN_HEAD = tuple(f"(({name}) " for name in _NAMES)
 _BEHIND_HEAD = tuple(f"(({name}) " for name in _BEHIND_NAMES)
 
 
-def _number_texts(values: list[float]) -> list[str]:
-    """``%g`` of each shown distance, from the table where it is a whole number of 0.1 m."""
-    out = []
-    for x in values:
-        k = round(x * 10.0)
-        out.append(_DIST_TEXT[k] if 0 <= k < 1300 and k / 10.0 == x else format(x, "g"))
-    return out
+def _dist_texts(b: _Batch) -> list[str]:
+    """``%g`` of each shown distance; from the table when all are whole numbers of 0.1 m."""
+    if b.dist_k is not None and (not b.dist_k or max(b.dist_k) < len(_DIST_TEXT)):
+        return [_DIST_TEXT[k] for k in b.dist_k]
+    return [format(x, "g") for x in b.dist]
 
 
 def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
@@ -184,7 +183,7 @@ def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
     for :func:`_assemble`'s dicts, built straight from the batch (text clients skip the dicts)."""
     rows: list[list[str]] = [[] for _ in range(nv)]
     action, goalie, teams = b.action, b.goalie, b.teams
-    dist_text = _number_texts(b.dist)
+    dist_text = _dist_texts(b)
     deg_text = [_DEG_TEXT[d + 180] for d in b.deg]  # rint of a normalised angle: in [-180, 180]
     for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, n in zip(
             b.viewer, b.obj, b.seen, b.no_chg, b.no_team, dist_text, deg_text, b.dchg, b.achg,
@@ -426,7 +425,8 @@ class Vision:
         own = [names[0]] * N_TEAM + [fixed[1]] * N_TEAM, [fixed[0]] * N_TEAM + [names[1]] * N_TEAM
         b = _Batch(
             viewer=jj.tolist(), obj=oo.tolist(), seen=seen[jj, oo].tolist(), no_chg=no_chg.tolist(),
-            no_team=no_team.tolist(), dist=dist.tolist(), deg=np.rint(ang[jj, oo] * RAD2DEG).astype(np.int64).tolist(),
+            no_team=no_team.tolist(), dist=dist.tolist(),
+            dist_k=None if gauss.any() else k.astype(np.int64).tolist(), deg=np.rint(ang[jj, oo] * RAD2DEG).astype(np.int64).tolist(),
             dchg=dchg.tolist(), achg=achg.tolist(), body=rel_body.tolist(), head=rel_head.tolist(),
             point=point.tolist(), point_of=point_of.tolist(),
             action=["t" if t > 0 else "k" if kk >= 0 else None
