@@ -2,8 +2,8 @@
 
 Plays one game (6000 cycles by default: two halves of ``half_time``) with
 noise on and the ``.rcg``/``.rcl`` written to a temporary folder, and reports
-cycles per second of wall time (and the process's CPU time, which a loaded
-machine inflates less), and the time per cycle spent in the server's
+cycles per second of wall time, the process's CPU time (which a loaded
+machine inflates less), and the CPU time per cycle spent in the server's
 parts: physics, referee, vision (see, sense_body, see_global), messages
 (hearing, rendering, delivering to agents) and logs, plus the rest (the
 kernel and the agents' thinking).
@@ -56,7 +56,7 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
         cycles = soccer.metrics()["cycles"]
         timing = dict(soccer.stadium.timing)
     parts = {k: round(1e6 * v / steps, 1) for k, v in timing.items()}
-    parts["kernel_and_agents"] = round(1e6 * (wall - sum(timing.values())) / steps, 1)
+    parts["kernel_and_agents"] = round(1e6 * (cpu - sum(timing.values())) / steps, 1)
     return {
         "cycles": cycles, "steps": steps, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
         "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts,

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 from datetime import datetime
-from time import perf_counter
+from time import thread_time
 from typing import Any
 
 import numpy as np
@@ -403,7 +403,7 @@ class Stadium(OnlineCoachDesk):
         """One simulation step, in the order of ``Stadium::step()`` (spec §3)."""
         s, ph, ref = self.state, self.physics, self.referee
         timing = self.timing
-        t0 = perf_counter()
+        t0 = thread_time()
         ph.apply_legs()
         ph.reset_command_flags()
         pm = s.play_mode
@@ -422,25 +422,25 @@ class Stadium(OnlineCoachDesk):
         else:
             s.stoppage += 1
             analyse = False
-        t1 = perf_counter()
+        t1 = thread_time()
         if analyse:
             ref.analyse()
             if pm in STOPPAGE_MODES and s.play_mode != pm:
                 s.time += 1
                 s.stoppage = 0
-        t2 = perf_counter()
+        t2 = thread_time()
         ph.update_stamina()
         self.audio.update_capacity()
-        t3 = perf_counter()
+        t3 = thread_time()
         if self.rcg is not None:
             self.rcg.write_cycle(s)
-        t4 = perf_counter()
+        t4 = thread_time()
         self.game_stats.observe(s)
         # sense_body reports this step's collisions, which the state bits lose at the reset
         self._step_flags = s.flags.copy()
         ph.reset_state_flags()
         self._deliver_coach_messages()
-        t5 = perf_counter()
+        t5 = thread_time()
         timing["physics"] += (t1 - t0) + (t3 - t2)
         timing["referee"] += t2 - t1
         timing["logs"] += t4 - t3
@@ -469,11 +469,11 @@ class Stadium(OnlineCoachDesk):
         eye on, ``see_global``.  Each as text or data, as the client asked.
         """
         s = self.state
-        t0 = perf_counter()
+        t0 = thread_time()
         referee = [{"type": "hear", "time": int(s.time), "sender": "referee", "message": m}
                    for m in self._drain_referee()]
         out: dict[tuple[str, int], list[Any]] = {}
-        v0 = perf_counter()
+        v0 = thread_time()
         listening = [i for i, c in self.players.items() if not c.silent and s.enabled[i]]
         # text clients get the see and sense_body texts built straight from the state's arrays
         text = [False] * N_PLAYERS
@@ -482,7 +482,7 @@ class Stadium(OnlineCoachDesk):
         bodies = dict(zip(listening, sense_bodies(self.params, s, listening, self._step_flags,
                                                   text), strict=True))
         sees = self.vision.see_all(text) if listening else []
-        vision_s = perf_counter() - v0
+        vision_s = thread_time() - v0
         for i, client in self.players.items():
             msgs, client.outbox = client.outbox, []
             if client.silent:
@@ -504,16 +504,16 @@ class Stadium(OnlineCoachDesk):
             data = list(referee)
             data.extend(self.audio.deliver_coach(side))
             if client.eye:
-                v0 = perf_counter()
+                v0 = thread_time()
                 data.append(self.vision.see_global(s.time, side))
-                vision_s += perf_counter() - v0
+                vision_s += thread_time() - v0
             if client.protocol == "text":
                 msgs.extend(render.render(d) for d in data)
             else:
                 msgs.extend(data)
             out[("coach", side)] = msgs
         self.timing["vision"] += vision_s
-        self.timing["messages"] += perf_counter() - t0 - vision_s
+        self.timing["messages"] += thread_time() - t0 - vision_s
         return out
 
     def close(self) -> None:
