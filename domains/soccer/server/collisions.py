@@ -80,6 +80,7 @@ class Collisions:
             limit2[s.ball_catcher, BALL] = -1.0
         size: list[float] = []
         collided = [False] * 23
+        pushed: list[int] = []  # players that collided with players (flags set once, at the end)
         play_on = s.play_mode == PlayMode.play_on
         column = zpos[:, None]
         for _ in range(10):
@@ -99,23 +100,26 @@ class Collisions:
                     between.append((i, j))
             if len(between) >= self.batch_pairs:
                 total, count = self._push_apart_batch(zpos.copy(), first, second, total, count)
-            else:
+            elif between:
                 self._push_apart(pos, size, between, total, count)
-            for k in range(23):
-                if count[k]:
-                    zpos[k] = total[k] / count[k]
+            for a, b in between:
+                pushed.append(a)
+                pushed.append(b)
+            for k, n in enumerate(count):
+                if n:
+                    pos[k] = total[k] / n
                     collided[k] = True
+            zpos[:] = pos
         if size:
             s.vel[collided] *= -0.1
+            if pushed:
+                s.flags[pushed] |= PLAYER_COLLIDE
 
     def _push_apart(self, pos: list[complex], size: list[float], between: list[tuple[int, int]],
                     total: list[complex], count: list[int]) -> None:
         """The player pairs' proposals added to ``total``: :meth:`_separate` inlined (the hot loop)."""
-        flags = self.state.flags
         sqrt = math.sqrt
         for a, b in between:
-            flags[a] |= PLAYER_COLLIDE
-            flags[b] |= PLAYER_COLLIDE
             pa, pb = pos[a], pos[b]
             mid = (pa + pb) / 2.0
             ma, mb = pa - mid, pb - mid
@@ -129,14 +133,16 @@ class Collisions:
                 ma *= half / (ra if ra > EPS else EPS)
                 mb *= half / (rb if rb > EPS else EPS)
                 apos, bpos = mid + ma, mid + mb
+                gap = apos - bpos
                 limit = sum_size * sum_size
-                for _ in range(10):
-                    gap = apos - bpos
-                    if gap.real * gap.real + gap.imag * gap.imag >= limit:
-                        break
-                    ma *= 1.0001
-                    mb *= 1.0001
-                    apos, bpos = mid + ma, mid + mb
+                if gap.real * gap.real + gap.imag * gap.imag < limit:  # rarely: rounding
+                    for _ in range(10):
+                        ma *= 1.0001
+                        mb *= 1.0001
+                        apos, bpos = mid + ma, mid + mb
+                        gap = apos - bpos
+                        if gap.real * gap.real + gap.imag * gap.imag >= limit:
+                            break
             total[a] += apos
             total[b] += bpos
             count[a] += 1
@@ -151,8 +157,6 @@ class Collisions:
         """
         pairs = second != BALL
         a, b = first[pairs], second[pairs]
-        self.state.flags[a] |= PLAYER_COLLIDE
-        self.state.flags[b] |= PLAYER_COLLIDE
         size = self._size
         pa, pb = z[a], z[b]
         mid = (pa + pb) / 2.0
