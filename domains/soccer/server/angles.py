@@ -26,8 +26,12 @@ def normalize(a: float) -> float:
 
 
 def normalize_array(a: np.ndarray) -> np.ndarray:
-    """:func:`normalize`, element-wise."""
-    if np.any(np.abs(a) > TWO_PI):  # rare: sums of several angles
-        a = np.where(np.abs(a) > TWO_PI, np.fmod(a, TWO_PI), a)
-    a = np.where(a < -math.pi, a + TWO_PI, a)
-    return np.where(a > math.pi, a - TWO_PI, a)
+    """:func:`normalize`, element-wise (a new array; the wraps are masked in-place updates)."""
+    big = np.abs(a) > TWO_PI
+    if big.any():  # rare: sums of several angles
+        a = np.where(big, np.fmod(a, TWO_PI), a)
+    else:
+        a = a.copy()
+    a[a < -math.pi] += TWO_PI
+    a[a > math.pi] -= TWO_PI
+    return a

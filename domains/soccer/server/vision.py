@@ -95,6 +95,7 @@ _BEHIND_NAMES = tuple("G" if g else "F" for g in LANDMARK_IS_GOAL) + ("B",) + ("
 
 _NAMES = LANDMARK_NAMES + ("b",)
 _LINE_NAMES = ("l l", "l r", "l t", "l b")
+_LINE_LIMITS = np.array([PITCH_HALF_WIDTH, PITCH_HALF_WIDTH, PITCH_HALF_LENGTH, PITCH_HALF_LENGTH])
 
 
 def _decide(p: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -211,6 +212,11 @@ def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
                 text += " " + action[p]
             rows[j].append(text + ")")
     return rows
+
+
+def _line_dicts(lines: list[tuple[str, float, int]]) -> list[dict[str, Any]]:
+    return [{"name": name, "dist": dist, "dir": deg, "dist_chg": None, "dir_chg": None}
+            for name, dist, deg in lines]
 
 
 class Vision:
@@ -436,7 +442,7 @@ class Vision:
         )
         lines = self._lines(me, face)
         if not as_text or not any(as_text):
-            return [{"type": "see", "time": s.time, "objects": row + row_lines}
+            return [{"type": "see", "time": s.time, "objects": row + _line_dicts(row_lines)}
                     for row, row_lines in zip(_assemble(b, nv), lines, strict=True)]
         texts = _assemble_text(b, nv)
         dicts = _assemble(b, nv) if not all(as_text) else None
@@ -444,11 +450,12 @@ class Vision:
         for j, row_lines in enumerate(lines):
             if as_text[j]:
                 parts = texts[j]
-                parts.extend(f"(({o['name']}) {o['dist']:g} {o['dir']})" for o in row_lines)
+                parts.extend([f"(({name}) {dist:g} {deg})" for name, dist, deg in row_lines])
                 out.append(" ".join([f"(see {s.time}", *parts]) + ")")
             else:
                 assert dicts is not None
-                out.append({"type": "see", "time": s.time, "objects": dicts[j] + row_lines})
+                out.append({"type": "see", "time": s.time,
+                            "objects": dicts[j] + _line_dicts(row_lines)})
         return out
 
     def _gaussian(self, rows, oo, d, f, radial, noisy, dist, dchg):
@@ -482,8 +489,8 @@ class Vision:
         noisy = base + sigma * self.rng.standard_normal(len(base))
         return np.rint(normalize_array(noisy) * RAD2DEG).astype(np.int64)
 
-    def _lines(self, me: np.ndarray, face: np.ndarray) -> list[list[dict[str, Any]]]:
-        """The lines each viewer sees (``VisualSenderPlayerV1::sendLines``)."""
+    def _lines(self, me: np.ndarray, face: np.ndarray) -> list[list[tuple[str, float, int]]]:
+        """The lines each viewer sees (``VisualSenderPlayerV1::sendLines``), as (name, dist, dir)."""
         L, W = PITCH_HALF_LENGTH, PITCH_HALF_WIDTH
         px, py = me[:, 0], me[:, 1]
         normal = np.stack((np.where(px < -L, 0.0, math.pi),
@@ -495,22 +502,16 @@ class Vision:
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             cross = p2l * np.tan(sight)
             inter = np.concatenate(((py[:, None] - cross[:, :2]), (cross[:, 2:] + px[:, None])), axis=1)
-            lim = np.array([W, W, L, L])
-            ok = (np.abs(sight) < math.pi * 0.5) & (inter >= -lim) & (inter <= lim)
+            ok = (np.abs(sight) < math.pi * 0.5) & (inter >= -_LINE_LIMITS) & (inter <= _LINE_LIMITS)
             qs = self.params.quantize_step_l
             kd = np.rint(np.exp(np.rint(np.log(np.abs(p2l / np.cos(sight)) + EPS) / qs) * qs) / 0.1)
         ldir = np.rint(np.where(sight > 0, sight - math.pi * 0.5, sight + math.pi * 0.5) * RAD2DEG)
-        inside = (np.abs(px) < L) & (np.abs(py) < W)
+        inside = ((np.abs(px) < L) & (np.abs(py) < W)).tolist()
         out = []
         okl, kdl, ldl = ok.tolist(), (kd / 10.0).tolist(), ldir.astype(np.int64).tolist()
-        for j in range(len(px)):
-            limit = 1 if inside[j] else 2
-            row: list[dict[str, Any]] = []
-            for n in range(4):
-                if okl[j][n] and len(row) < limit:
-                    row.append({"name": _LINE_NAMES[n], "dist": kdl[j][n], "dir": ldl[j][n],
-                                "dist_chg": None, "dir_chg": None})
-            out.append(row)
+        for j, (oks, dists, dirs) in enumerate(zip(okl, kdl, ldl, strict=True)):
+            row = [(_LINE_NAMES[n], dists[n], dirs[n]) for n in range(4) if oks[n]]
+            out.append(row[:1] if inside[j] else row[:2])
         return out
 
     # ---- the online coach ---------------------------------------------------------------------------
