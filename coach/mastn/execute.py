@@ -20,11 +20,11 @@ owner either knew of ``p`` when it ran ``q`` (its window held both bounds) or
 ran it less than ``latency`` after ``p``, inside ``d[p, q]``; ``q`` cannot come
 too early after ``p`` unseen, because ``d[q, p] < 0 < latency`` made ``q`` wait.
 So an execution in which news arrives within ``latency`` never violates a
-constraint.  (Two points of different agents whose difference is allowed
-less than ``2 * latency`` of slack wait for each other: such a plan cannot be
-executed with that latency and aborts.)
+constraint.
 
-What execution can do is get stuck: an own point whose window closes, a
+Two points of different agents that would each wait for the other
+(:meth:`~coach.mastn.plan.MASTN.deadlocks`) abort the plan at the first tick.
+Otherwise, what execution can do is get stuck: an own point whose window closes, a
 teammate's point not heard of within ``latency`` of its window's end, or a
 report outside the window it was due in aborts the plan; the agent says so
 (one message) and every executor that hears it stops.  Nothing is executed
@@ -93,6 +93,8 @@ class PlanExecutor:
                                and not plan.observable[p] and plan.audience(p)}
         if plan.origin is not None:
             self.dispatcher.record(self.view.local(plan.origin), self.start)
+        self._deadlocks = [(p, q) for p, q in plan.deadlocks(self.latency)
+                           if agent in (plan.owners[p], plan.owners[q])]
 
     # -- what the agent learns -------------------------------------------------------------
 
@@ -131,6 +133,12 @@ class PlanExecutor:
     def tick(self, now: int) -> str:
         """Check the windows at cycle ``now``; returns the status (``running``, ``done``, ``aborted``)."""
         if self.status != RUNNING:
+            return self.status
+        if self._deadlocks:  # both owners see it at once: neither waits for the other's word
+            p, q = self._deadlocks[0]
+            mine = p if self.plan.owners[p] == self.agent else q
+            self._abort(mine, f"{self._name(p)} and {self._name(q)} would each wait for news "
+                              f"of the other (latency {self.latency})")
             return self.status
         disp = self.dispatcher
         for k, p in enumerate(self.view.points):

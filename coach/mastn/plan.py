@@ -107,6 +107,22 @@ class MASTN:
         return LocalView(agent, tuple(int(p) for p in pts), tuple(bool(own[p]) for p in pts),
                          d[np.ix_(pts, pts)].copy())
 
+    def deadlocks(self, latency: int) -> list[tuple[int, int]]:
+        """Pairs of points of different agents that would each wait for news of the other.
+
+        With news ``latency`` cycles old, an executor runs its point ``p`` only after a
+        teammate's ``q`` is known when ``d[p, q] < latency``
+        (:mod:`coach.mastn.execute`); if also ``d[q, p] < latency``, neither ever
+        runs.  Such a plan cannot be executed with that latency: the planner must
+        allow those pairs more slack (``d[p, q] + d[q, p] >= 2 * latency`` at least).
+        """
+        d = self.distance
+        owners = np.array(self.owners)
+        tight = (d < latency) & (d.T < latency) & (owners[:, None] != owners[None, :])
+        rows, cols = np.nonzero(np.triu(tight, 1))
+        return [(int(i), int(j)) for i, j in zip(rows, cols, strict=True)
+                if self.origin not in (i, j)]
+
     def audience(self, point: int) -> list[str]:
         """The other agents whose local view holds ``point``: who must learn that it ran."""
         d = self.distance

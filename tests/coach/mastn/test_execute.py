@@ -173,3 +173,18 @@ def test_an_agent_executes_only_its_own_points():
         a.execute(2, 5)
     with pytest.raises(DispatchError):
         a.execute(1, 1)  # before its window opens at 2
+
+
+def test_points_that_would_wait_for_each_other_abort_at_once():
+    # b's y must follow a's x within 1 cycle: with news 2 cycles old neither can go first
+    stn = STN(["start", "x", "y"], [(0, 1, 0, math.inf), (1, 2, 0, 1)])
+    plan = MASTN(stn, ["a", "a", "b"], origin=0)
+    assert plan.deadlocks(2) == [(1, 2)] and plan.deadlocks(1) == []
+    out = simulate(plan, 0, np.random.default_rng(0), observe_latency=2)
+    assert_clean(plan, out)
+    assert out.aborted_at == {"a": 0, "b": 0}
+    assert "would each wait for news of the other" in out.executors["a"].abort.reason
+    # with news one cycle old, x goes first and y follows at once
+    out = simulate(plan, 0, np.random.default_rng(0), observe_latency=1)
+    assert_clean(plan, out)
+    assert set(out.status.values()) == {DONE} and out.times[2] - out.times[1] == 1
