@@ -34,8 +34,7 @@ SET_PLAYS = ("kick_off_", "kick_in_", "corner_kick_", "goal_kick_", "free_kick_"
              "indirect_free_kick_")
 
 _NUM = r"(-?[0-9.e+-]+)"
-_BALL = re.compile(rf"\(\(b\) {_NUM} {_NUM}")
-_GOAL = {"l": re.compile(rf"\(\(g r\) {_NUM} {_NUM}"), "r": re.compile(rf"\(\(g l\) {_NUM} {_NUM}")}
+_GOAL_NAME = {"l": "((g r) ", "r": "((g l) "}  # the goal a side attacks
 _STAMINA = re.compile(rf"\(stamina {_NUM} ")
 _REFEREE = re.compile(r"\(hear \d+ referee ([a-z_0-9]+)\)")
 _INIT = re.compile(r"\(init ([lr]) (\d+) ")
@@ -102,10 +101,9 @@ class Chaser(Agent):
 
     def _read_text(self, msg: str, ball: Any, goal: Any) -> tuple[Any, Any]:
         if msg.startswith("(see "):
-            m = _BALL.search(msg)
-            ball = (float(m.group(1)), int(m.group(2))) if m else None
-            g = _GOAL[self.side].search(msg)
-            goal = int(g.group(2)) if g else None
+            ball = _dist_dir(msg, "((b) ")
+            g = _dist_dir(msg, _GOAL_NAME[self.side])
+            goal = int(g[1]) if g is not None else None
         elif msg.startswith("(sense_body "):
             m = _STAMINA.search(msg)
             if m:
@@ -130,6 +128,20 @@ class Chaser(Agent):
             elif name == target:
                 goal = o["dir"]
         return ball, goal
+
+
+def _dist_dir(see: str, head: str) -> tuple[float, int] | None:
+    """The distance and direction after ``head`` (such as ``((b) ``) in a see's text, if seen.
+
+    A plain substring search: a see is long, and a chaser needs two objects of it.
+    """
+    at = see.find(head)
+    if at < 0:
+        return None
+    fields = see[at + len(head):see.find(")", at + len(head))].split(" ")
+    if len(fields) < 2:  # behind the player, or too close to tell
+        return None
+    return float(fields[0]), int(fields[1])
 
 
 def _is(msg: Any, kind: str) -> bool:
