@@ -5,6 +5,7 @@
     mpades soccer match --left TEAM --right TEAM [--coach NAME] --seed N --out DIR [--set K=V ...]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
     mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
+    mpades soccer advise LOG.rcg [LOG.rcg ...] [--team NAME] [--out FILE]   (coach.soccer_amdp)
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ from typing import Any
 
 from mpades.cli import UserError
 
+#: entry-point group of further ``mpades soccer`` actions: ``register(subparsers) -> None``
+ACTION_GROUP = "mpades.soccer.actions"
 END_TIME_LIMIT = 10**7  # ticks; a game ends by itself at time_over long before
 
 
@@ -56,6 +59,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     v.add_argument("--host", default="127.0.0.1", help="address to serve on (default: 127.0.0.1)")
     v.add_argument("--no-browser", action="store_true", help="print the address, do not open it")
     v.set_defaults(func=cmd_view)
+
+    # further actions from other packages (e.g. the coach's ``advise``), by entry point
+    from importlib.metadata import entry_points
+
+    for ep in sorted(entry_points(group=ACTION_GROUP), key=lambda e: e.name):
+        ep.load()(ssub)
 
 
 def _world_params(assignments: list[str], out: Path) -> dict[str, Any]:

@@ -266,3 +266,175 @@ def read_rcg(path: str | os.PathLike) -> RcgLog:
         except (OSError, EOFError) as exc:
             raise RcgError(f"{p}: corrupt gzip data: {exc}") from None
     return read_lines(raw, str(p))
+
+
+@dataclass(frozen=True, eq=False)
+class RcgTracks:
+    """What a coach learning from a game needs of its log, as arrays (one row per show line).
+
+    ``time`` (N,) cycles; ``ball`` (N, 2) and ``pos`` (N, 22, 2) positions (players ``l 1``
+    .. ``l 11``, ``r 1`` .. ``r 11``); ``play_mode`` (N,) the mode in force; ``score`` (N, 2)
+    left and right goals in force; ``teams`` the left and right names of the last team line
+    (``None`` before one).
+    """
+
+    path: str
+    time: np.ndarray
+    ball: np.ndarray
+    pos: np.ndarray
+    play_mode: np.ndarray
+    score: np.ndarray
+    teams: tuple[str | None, str | None]
+
+    def __len__(self) -> int:
+        return int(self.time.size)
+
+
+_WIDTH = 10  # longest number the scan reads ("-52.5" is 5; quantised to 0.0001 they stay short)
+_SPACE, _NL, _PAREN, _DOT, _MINUS, _ZERO = 32, 10, 40, 46, 45, 48
+_POW10 = 10.0 ** np.arange(_WIDTH)
+
+
+#: place values of the digit columns of a right-aligned number, by column of its dot + 1
+#: (row 0: no dot): a digit's weight is 10 ** (its distance from the right end), one less left
+#: of the dot, and the dot's own column weighs nothing
+_PLACES = np.array([[0.0 if col == dot else 10.0 ** (_WIDTH - 1 - col - (col < dot))
+                     for col in range(_WIDTH)] for dot in range(-1, _WIDTH)])
+_PLACES[0] = 10.0 ** (_WIDTH - 1 - np.arange(_WIDTH))
+
+
+def _rows(buf: np.ndarray, at: np.ndarray, width: int) -> np.ndarray:
+    """``buf[at[i] : at[i] + width]`` for each ``i``, as one (len(at), width) array."""
+    return np.lib.stride_tricks.sliding_window_view(buf, width)[at]
+
+
+def _decimals(buf: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """The decimal numbers ``buf[start:end]`` (optional ``-``, digits, optional ``.``), exactly
+    as ``float`` reads them; ``ValueError`` for anything else."""
+    length = end - start
+    if length.size == 0:
+        return np.zeros(0)
+    if length.min() < 1 or length.max() > _WIDTH or end.min() < _WIDTH:
+        raise ValueError("number width")
+    # each number right-aligned in _WIDTH columns; digits 0-9, "." is -2, "-" is -3
+    ch = _rows(buf, end - _WIDTH, _WIDTH).astype(np.int8) - _ZERO
+    ch[np.arange(_WIDTH)[None, :] < (_WIDTH - length)[:, None]] = 0
+    lead = _WIDTH - length
+    rows = np.arange(ch.shape[0])
+    neg = ch[rows, lead] == _MINUS - _ZERO
+    ch[rows[neg], lead[neg]] = 0
+    dot = ch == _DOT - _ZERO
+    n_dots = dot.sum(axis=1)
+    if (n_dots > 1).any() or ((ch < 0) & ~dot).any() or (ch > 9).any():
+        raise ValueError("not a decimal")
+    dot_col = np.where(n_dots == 1, np.argmax(dot, axis=1), -1)
+    mantissa = np.einsum("ij,ij->i", np.where(dot, 0, ch).astype(np.float64), _PLACES[dot_col + 1])
+    decimals = np.where(dot_col >= 0, _WIDTH - 1 - dot_col, 0)
+    value = mantissa / _POW10[decimals]  # two exact numbers, one rounding: what float() gives
+    return np.where(neg, -value, value)
+
+
+def _window_fields(buf: np.ndarray, at: np.ndarray, fields: tuple[int, ...],
+                   width: int = 40) -> list[np.ndarray]:
+    """The numbers just after the ``k``-th space following each position ``at``, for each
+    ``k`` in ``fields``, looked for in the ``width`` bytes from ``at``."""
+    spaces = np.flatnonzero(_rows(buf, at, width) == _SPACE)  # row * width + col
+    first = np.searchsorted(spaces, np.arange(at.size) * width)
+    need = max(fields) + 1
+    if at.size and (np.append(first[1:], spaces.size) - first).min() < need:
+        raise ValueError("record too short")
+    cols = spaces - np.repeat(np.arange(at.size) * width, np.diff(np.append(first, spaces.size)))
+    return [_decimals(buf, at + cols[first + k - 1] + 1, at + cols[first + k]) for k in fields]
+
+
+def _scan_shows(raw: bytes) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[int]]:
+    """Line starts of the show lines, their times, the ball's and the players' positions, and
+    the line starts of the playmode and team lines."""
+    size = len(raw)
+    buf = np.frombuffer(raw + b"\n" * 64, dtype=np.uint8)  # padded: look-aheads stay inside
+    starts = np.flatnonzero(buf[:size] == _NL) + 1
+    starts = starts[starts < size]
+    # every line a whole record: "(" ... ")" (a cut or corrupted file fails here)
+    ends = np.append(starts[1:] - 1, size - raw.endswith(b"\n"))
+    lines = np.flatnonzero(ends > starts)
+    last = ends[lines] - 1
+    last = np.where(buf[last] == 13, last - 1, last)  # CRLF
+    if (buf[starts[lines]] != _PAREN).any() or (buf[last] != ord(")")).any():
+        raise ValueError("not a whole record")
+    first = buf[starts + 1]
+    others = starts[((first == ord("p")) & (buf[starts + 2] == ord("l"))
+                     & (buf[starts + 5] == ord("m"))) | (first == ord("t"))].tolist()
+    is_show = (first == ord("s")) & (buf[starts + 2] == ord("h")) & (buf[starts + 5] == _SPACE)
+    show, show_end = starts[is_show], ends[is_show]
+    # "(show T ((b) X Y ...": T after the 1st space, X after the 3rd, Y after the 4th
+    times, bx, by = _window_fields(buf, show, (1, 3, 4))
+    # a player's record opens with "((l " or "((r "; "((l U) TYPE STATE X Y ...": X, Y after
+    # the 4th and 5th space
+    parens = np.flatnonzero(buf[:size] == _PAREN)
+    opens = parens[:-1][np.diff(parens) == 1]
+    opens = opens[((buf[opens + 2] == ord("l")) | (buf[opens + 2] == ord("r")))
+                  & (buf[opens + 3] == _SPACE)]
+    owner = np.searchsorted(show, opens, side="right") - 1
+    ok = owner >= 0
+    ok[ok] = opens[ok] < show_end[owner[ok]]
+    opens, owner = opens[ok], owner[ok]
+    if opens.size != 22 * show.size or (np.bincount(owner, minlength=show.size) != 22).any():
+        raise ValueError("not 22 players per show line")
+    px, py = _window_fields(buf, opens, (4, 5))
+    if (times != np.rint(times)).any():
+        raise ValueError("time")
+    return (show, times.astype(np.int64), np.stack([bx, by], axis=1),
+            np.stack([px, py], axis=1).reshape(-1, 22, 2), others)
+
+
+def read_rcg_tracks(path: str | os.PathLike) -> RcgTracks:
+    """The ball and player tracks of a text game log (``ULG4``-``ULG6``, plain or gzipped).
+
+    A fast path for learning from many games: the show lines are scanned with numpy for
+    the ball's and the players' positions only (a full game in a tenth of :func:`read_rcg`'s
+    time); play modes and team lines are read as :func:`read_rcg` reads them.  Whenever the
+    scan does not account for every show line exactly -- 22 players each, every number a
+    plain decimal -- the log is read by :func:`read_rcg`'s strict parser instead, so a
+    malformed log's :class:`RcgError` names the file and line just as it would there.
+    """
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise RcgError(f"{p}: cannot read: {exc.strerror}") from None
+    if raw[:2] == b"\x1f\x8b":
+        try:
+            raw = gzip.decompress(raw)
+        except (OSError, EOFError) as exc:
+            raise RcgError(f"{p}: corrupt gzip data: {exc}") from None
+    check_header(raw, str(p))
+    try:
+        show, times, ball, pos, others = _scan_shows(raw)
+        modes: list[str] = [""]
+        scores: list[tuple[int, int]] = [(0, 0)]
+        mode_marks: list[int] = [-1]
+        score_marks: list[int] = [-1]
+        teams: tuple[str | None, str | None] = (None, None)
+        for at in others:
+            end = raw.find(b"\n", at)
+            line = raw[at:end if end >= 0 else len(raw)].decode("latin-1")
+            if line.startswith("(playmode "):
+                pm = _PLAYMODE.match(line)
+                if pm is None or pm.group(2) not in PLAYMODE_BY_NAME:
+                    raise ValueError("playmode")
+                modes.append(pm.group(2))
+                mode_marks.append(at)
+            else:
+                tm = _TEAM.match(line)
+                if tm is None:
+                    raise ValueError("team")
+                teams = (tm.group(2), tm.group(3))
+                scores.append((int(tm.group(4)), int(tm.group(5))))
+                score_marks.append(at)
+        mode_at = np.searchsorted(np.array(mode_marks), show, side="right") - 1
+        score_at = np.searchsorted(np.array(score_marks), show, side="right") - 1
+    except ValueError:
+        read_rcg(p)  # raises the error with its line; a log it accepts is scanned wrongly here
+        raise RcgError(f"{p}: show lines this reader's scan cannot follow") from None
+    return RcgTracks(str(p), times, ball, pos, np.array(modes, dtype=object)[mode_at],
+                     np.array(scores, dtype=np.int64).reshape(-1, 2)[score_at], teams)

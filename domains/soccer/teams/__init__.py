@@ -23,6 +23,8 @@ TEAMS: dict[str, str] = {
 
 COACHES: dict[str, str] = {
     "sayer": "domains.soccer.teams.coaches:SayerCoach",
+    # a coach package plugs in by name only: the domain imports no coach module
+    "amdp": "coach.soccer_amdp:AmdpCoach",
 }
 
 
