@@ -19,6 +19,7 @@ TeamFactory = Callable[..., list[dict[str, Any]]]
 TEAMS: dict[str, str] = {
     "statues": "domains.soccer.teams.statues:team",
     "chasers": "domains.soccer.teams.chasers:team",
+    "base": "domains.soccer.teams.base:team",
 }
 
 COACHES: dict[str, str] = {

@@ -1,0 +1,335 @@
+"""``base``: a team that plays real soccer on the player library.
+
+Each player is its own agent (:class:`BasePlayer`) that knows the game only
+from its sensations through :class:`~domains.soccer.player.world.WorldModel`:
+
+* **formation play**: off the ball each player goes to its home position for
+  the ball's position (:mod:`~domains.soccer.player.formation`, a
+  :class:`~domains.soccer.teams.base_style.BaseStyle` parameter), forwards
+  staying onside, defenders moved by ``defensive_line``;
+* **interception**: only the teammate first to the ball by this player's own
+  model goes for it; up to ``pressing`` others close down an opponent on it;
+  a tackle when it is likely to succeed;
+* **on the ball** (:mod:`~domains.soccer.teams.base_decide`): shoot at the goal
+  point the goalie covers least, pass to a free teammate (to the feet or
+  ahead), dribble toward goal, hold under pressure, or clear;
+* **goalie**: stands between ball and goal, intercepts shots, catches (not
+  after a teammate's kick: no back pass), then kicks out;
+* **set plays**: kick-off, kick-ins, corners, goal and free kicks: the nearest
+  player takes them (the goalie its goal kicks and catches), the rest take
+  their homes; at the opponents' set plays everyone keeps 9.15 m from the ball
+  in the way ``set_play_defence`` says.
+
+Decisions are candidate :class:`~domains.soccer.teams.base_decide.Action`\\ s;
+:meth:`BasePlayer.advise` may replace the chosen one (the hook a team
+following CLang advice overrides).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from domains.soccer.player import kicking, skills
+from domains.soccer.player.agent import PlayerAgent
+from domains.soccer.player.commands import Commands
+from domains.soccer.player.field import HALF_LENGTH, PENALTY_X, SET_PLAY_CLEARANCE
+from domains.soccer.player.formation import formation as make_formation
+from domains.soccer.player.geom import RAD
+from domains.soccer.player.tactics import nearest_opponent, pass_options
+from domains.soccer.player.world import WorldModel
+from domains.soccer.teams.base_decide import (
+    Action,
+    choose,
+    off_ball_candidates,
+    on_ball_candidates,
+)
+from domains.soccer.teams.base_style import BaseStyle
+
+#: cycles a set-play taker waits at the ball before kicking (teammates settle)
+SET_PLAY_WAIT = 6
+#: cycles after its set-play kick in which the taker leaves the ball alone (free-kick fault)
+NO_SECOND_TOUCH = 12
+
+
+class BasePlayer(PlayerAgent):
+    """One player of the base team (see the module docstring)."""
+
+    Params = BaseStyle
+
+    def __init__(self, **params: Any) -> None:
+        super().__init__(**params)
+        self.style = BaseStyle(**params)
+        self.formation = make_formation(self.style.formation)
+        self.placed_mode = -1
+        self.keep_off_until = -1
+        self.ready_at = -1
+        self.last_action: Action | None = None
+
+    # ---- the hook for advice ----------------------------------------------------------------------
+
+    def advise(self, wm: WorldModel, candidates: list[Action], chosen: Action) -> Action:
+        """The action to execute given the scored ``candidates`` and the ``chosen`` best;
+        the base team keeps its choice.  A rule layer overrides this."""
+        return chosen
+
+    # ---- each cycle ------------------------------------------------------------------------------------
+
+    def play(self, wm: WorldModel, cmds: Commands) -> None:
+        mode = wm.mode
+        if mode.kind == "time_over":
+            return
+        if mode.before_kick_off:
+            self._kick_off_place(wm, cmds)
+        elif mode.their_set_play:
+            self._defend_set_play(wm, cmds)
+        elif mode.our_set_play and not mode.stopped:
+            self._take_set_play(wm, cmds)
+        elif mode.stopped:
+            self._go(wm, cmds, self._home(wm))
+        elif wm.ball_age() > 6 and wm.ball.lost:
+            self._search(wm, cmds)
+        elif wm.goalie:
+            self._goalie(wm, cmds)
+        else:
+            self._play_on(wm, cmds)
+        skills.face_ball_or_scan(wm, cmds)
+
+    # ---- positions --------------------------------------------------------------------------------------
+
+    def _home(self, wm: WorldModel) -> tuple[float, float]:
+        b = wm.ball
+        bx, by = (b.x, b.y) if wm.ball.seen_at >= 0 else (0.0, 0.0)
+        x, y = self.formation.home(wm.unum, bx, by)
+        role = self.formation.role(wm.unum)
+        if role.line == "defender":
+            x += self.style.defensive_line
+        elif role.line == "forward" or role.line == "midfielder":
+            x = min(x, self._offside_line(wm) - self.style.offside_margin)
+        return x, y
+
+    def _offside_line(self, wm: WorldModel) -> float:
+        """max(ball x, the second-last opponent's x), as far as the model knows."""
+        xs = sorted((o.x for o in wm.opponents(30)), reverse=True)
+        second = xs[1] if len(xs) > 1 else 0.0
+        return max(wm.ball.x, second, 0.0)
+
+    def _go(self, wm: WorldModel, cmds: Commands, target: tuple[float, float], power: float = 100.0
+            ) -> None:
+        me = wm.me
+        d = math.hypot(target[0] - me.x, target[1] - me.y)
+        # walk when nearly there or when the ball is far: stamina for later
+        if d < 5.0 and wm.ball_age() < 10 and math.hypot(wm.ball.x - me.x, wm.ball.y - me.y) > 30.0:
+            power = min(power, 60.0)
+        if not skills.go_to(wm, cmds, target[0], target[1], tolerance=1.0, power=power):
+            if wm.ball.seen_at >= 0:
+                me_to_ball = math.atan2(wm.ball.y - me.y, wm.ball.x - me.x) * RAD
+                if abs(((me_to_ball - me.body) + 180.0) % 360.0 - 180.0) > 20.0:
+                    skills.turn_to(wm, cmds, me_to_ball)
+
+    def _search(self, wm: WorldModel, cmds: Commands) -> None:
+        cmds.turn(60.0)
+
+    # ---- kick-off and their set plays ---------------------------------------------------------------------
+
+    def _kick_off_place(self, wm: WorldModel, cmds: Commands) -> None:
+        ours = (wm.mode.kind == "goal" and not wm.mode.ours) or (
+            wm.mode.kind == "before_kick_off" and self._we_kick_off(wm))
+        x, y = self.formation.kick_off(wm.unum, ours)
+        me = wm.me
+        if math.hypot(me.x - x, me.y - y) > 0.7:
+            cmds.move(x, y)
+        elif wm.ball.seen_at >= 0:
+            skills.turn_to_point(wm, cmds, 0.0, 0.0)
+
+    def _we_kick_off(self, wm: WorldModel) -> bool:
+        # left kicks off the first half (time 0), right the second
+        first_half = wm.time < wm.rules.half_time * 1000 // wm.rules.simulator_step
+        return (wm.side == "l") == first_half
+
+    def _defend_set_play(self, wm: WorldModel, cmds: Commands) -> None:
+        b = wm.ball
+        if wm.goalie:
+            target = skills.goalie_spot(wm)
+        else:
+            target = self._set_play_spot(wm)
+        # keep out of the 9.15 m circle around the ball
+        dx, dy = target[0] - b.x, target[1] - b.y
+        d = math.hypot(dx, dy)
+        r = SET_PLAY_CLEARANCE + 1.0
+        if d < r and not wm.goalie:
+            if d < 1e-6:
+                dx, dy, d = -1.0, 0.0, 1.0
+            target = (b.x + dx * r / d, b.y + dy * r / d)
+        self._go(wm, cmds, target)
+
+    def _set_play_spot(self, wm: WorldModel) -> tuple[float, float]:
+        b = wm.ball
+        home = self._home(wm)
+        how = self.style.set_play_defence
+        if how == "fall_back":
+            return home[0] - 8.0, home[1]
+        if how == "chase":
+            # the nearest two stand on the ball's way to our goal
+            if _rank_near(wm, b.x, b.y) < 2:
+                gx, gy = -HALF_LENGTH, 0.0
+                d = math.hypot(gx - b.x, gy - b.y) or 1.0
+                k = (SET_PLAY_CLEARANCE + 1.0) / d
+                return b.x + (gx - b.x) * k, b.y + (gy - b.y) * k
+            return home
+        if how == "mark":
+            role = self.formation.role(wm.unum).line
+            if role in ("defender", "midfielder"):
+                target = _mark_target(wm, home)
+                if target is not None:
+                    return target
+        return home
+
+    # ---- our set plays ------------------------------------------------------------------------------------
+
+    def _taker(self, wm: WorldModel) -> bool:
+        """Whether I take this set play: the goalie its goal kicks and free kicks in the own
+        penalty area; else the teammate nearest to the ball (by my model), lower unum first."""
+        b = wm.ball
+        kind = wm.mode.kind
+        in_box = b.x < -PENALTY_X and abs(b.y) < 20.16
+        if kind == "goal_kick" or (kind == "free_kick" and in_box):
+            return wm.goalie
+        if wm.goalie:
+            return False
+        return _rank_near(wm, b.x, b.y, exclude_goalie=True) == 0
+
+    def _take_set_play(self, wm: WorldModel, cmds: Commands) -> None:
+        if not self._taker(wm):
+            self._go(wm, cmds, self._home(wm))
+            return
+        b, me = wm.ball, wm.me
+        if not wm.kickable():
+            if wm.ball_age() > 3:
+                skills.turn_to_point(wm, cmds, b.x, b.y)
+                return
+            skills.go_to(wm, cmds, b.x, b.y, tolerance=0.5 * me.ptype.kickable_area, save_stamina=False)
+            self.ready_at = -1
+            return
+        if self.ready_at < 0:
+            self.ready_at = wm.step
+        waited = wm.step - max(self.ready_at, wm.mode.since)
+        if waited < SET_PLAY_WAIT and wm.step - wm.mode.since < 60:
+            skills.turn_to_point(wm, cmds, HALF_LENGTH, 0.0)
+            return
+        passes = [p for p in pass_options(wm, 5.0, 40.0) if p.margin > 0.5]
+        if passes:
+            p = max(passes, key=lambda p: p.x + 2.0 * min(p.margin, 4.0))
+            kicking.kick_at(wm, cmds, math.atan2(p.y - b.y, p.x - b.x) * RAD, p.speed)
+        else:
+            a = on_ball_candidates(wm, self.style)
+            clear = next(x for x in a if x.kind == "clear")
+            kicking.kick_at(wm, cmds, math.atan2(clear.y - b.y, clear.x - b.x) * RAD, 3.0)
+        if cmds.kind == "kick":
+            self.keep_off_until = wm.step + NO_SECOND_TOUCH
+            self.ready_at = -1
+
+    # ---- play on ------------------------------------------------------------------------------------------
+
+    def _play_on(self, wm: WorldModel, cmds: Commands) -> None:
+        if wm.kickable() and wm.step >= self.keep_off_until:
+            candidates = on_ball_candidates(wm, self.style)
+        else:
+            candidates = off_ball_candidates(wm, self.style, self._home(wm))
+            if wm.step < self.keep_off_until:
+                candidates = [a for a in candidates if a.kind not in ("intercept", "press", "tackle")]
+        chosen = self.advise(wm, candidates, choose(candidates))
+        self.last_action = chosen
+        self.execute(wm, cmds, chosen)
+
+    def execute(self, wm: WorldModel, cmds: Commands, a: Action) -> None:
+        """Turn the chosen action into this cycle's command."""
+        b = wm.ball
+        kind = a.kind
+        if kind in ("shoot", "pass", "clear"):
+            if kicking.kick_at(wm, cmds, math.atan2(a.y - b.y, a.x - b.x) * RAD, a.speed) < 0:
+                skills.intercept(wm, cmds)
+        elif kind == "dribble":
+            if not kicking.dribble(wm, cmds, math.atan2(a.y - b.y, a.x - b.x) * RAD, a.speed):
+                skills.intercept(wm, cmds)
+        elif kind == "hold":
+            _, opp = nearest_opponent(wm, b.x, b.y)
+            kicking.hold(wm, cmds, opp.pos if opp is not None else None)
+        elif kind == "tackle":
+            skills.tackle(wm, cmds, (a.x, a.y))
+        elif kind in ("intercept", "press"):
+            skills.intercept(wm, cmds)
+        elif kind == "catch":
+            skills.catch(wm, cmds)
+        else:  # home, mark
+            self._go(wm, cmds, (a.x, a.y))
+
+    # ---- the goalie --------------------------------------------------------------------------------------
+
+    def _goalie(self, wm: WorldModel, cmds: Commands) -> None:
+        b = wm.ball
+        if skills.can_catch(wm) and wm.last_kicker_ours is not True:
+            self.execute(wm, cmds, Action("catch", b.x, b.y, score=10.0))
+            return
+        if wm.kickable():
+            candidates = [a for a in on_ball_candidates(wm, self.style)
+                          if a.kind in ("pass", "clear")]
+            self.execute(wm, cmds, self.advise(wm, candidates, choose(candidates)))
+            return
+        cycles, x, y = skills.intercept_point(wm)
+        mine, fastest = skills.teammate_reach(wm)
+        danger = x < -PENALTY_X + 1.0 and abs(y) < 19.0
+        if danger and (fastest == wm.unum or cycles < 4):
+            skills.intercept(wm, cmds)
+            return
+        gx, gy = skills.goalie_spot(wm)
+        if not skills.go_to(wm, cmds, gx, gy, tolerance=0.6):
+            skills.turn_to_point(wm, cmds, b.x, b.y)
+
+    def finish(self) -> None:  # noqa: D401 - mpades hook (optional)
+        """Nothing to clean up."""
+
+
+def _rank_near(wm: WorldModel, x: float, y: float, exclude_goalie: bool = False) -> int:
+    """How many teammates (by the model, seen recently) are nearer (x, y) than me."""
+    me = wm.me
+    d = math.hypot(x - me.x, y - me.y)
+    n = 0
+    for t in wm.teammates(15):
+        if exclude_goalie and t.goalie:
+            continue
+        e = math.hypot(x - t.x, y - t.y)
+        if e < d - 0.3 or (abs(e - d) <= 0.3 and t.unum is not None and t.unum < wm.unum):
+            n += 1
+    return n
+
+
+def _mark_target(wm: WorldModel, home: tuple[float, float]) -> tuple[float, float] | None:
+    """A spot goal-side of the opponent nearest to my home (within 15 m of it)."""
+    best, who = 15.0, None
+    for o in wm.opponents(20):
+        d = math.hypot(o.x - home[0], o.y - home[1])
+        if d < best:
+            best, who = d, o
+    if who is None:
+        return None
+    gx, gy = -HALF_LENGTH, 0.0
+    d = math.hypot(gx - who.x, gy - who.y) or 1.0
+    return who.x + (gx - who.x) * 1.5 / d, who.y + (gy - who.y) * 1.5 / d
+
+
+def team(side: str, name: str, protocol: str = "data", host: str | None = None,
+         **style: Any) -> list[dict[str, Any]]:
+    """Eleven base players (unum 1 the goalie) for ``side`` named ``name``; ``style`` are
+    :class:`~domains.soccer.teams.base_style.BaseStyle` values, ``host`` e.g. "subprocess"."""
+    BaseStyle(team=name, protocol=protocol, **style)  # fail early, in one line
+    out = []
+    for unum in range(1, 12):
+        entry: dict[str, Any] = {
+            "name": f"{side}{unum}", "type": "domains.soccer.teams.base:BasePlayer",
+            "role": "goalie" if unum == 1 else "player",
+            "params": {"team": name, "protocol": protocol, **style}}
+        if host is not None:
+            entry["host"] = host
+        out.append(entry)
+    return out
