@@ -91,6 +91,6 @@ class Commands:
 
     def tell(self, wm: WorldModel) -> None:
         """Tell ``wm`` the body command, for its prediction until the next see."""
-        wm.sent(self._turn, self._kick, self._move)
+        wm.sent(self._turn, self._kick, self._move, self.kind == "catch")
         if self.view is not None:
             wm.view_width = self.view[13:-1]

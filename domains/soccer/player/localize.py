@@ -94,6 +94,7 @@ def localize(objects: list[dict[str, Any]], flags: dict[str, tuple[float, float]
     """
     seen: list[tuple[float, float, float, float]] = []
     line = None
+    lines_seen = 0
     for o in objects:
         name = o["name"]
         c = name[0]
@@ -102,8 +103,10 @@ def localize(objects: list[dict[str, Any]], flags: dict[str, tuple[float, float]
             if d is not None:
                 fx, fy = flags[name]
                 seen.append((fx, fy, d, o["dir"]))
-        elif c == "l" and line is None:
-            line = o
+        elif c == "l":
+            lines_seen += 1
+            if line is None:
+                line = o
     if not seen:
         return None
     if line is not None:
@@ -111,11 +114,11 @@ def localize(objects: list[dict[str, Any]], flags: dict[str, tuple[float, float]
         face = _face_from_line(line, normal)
         x, y, _, sigma = _position(seen, face)
         # Beyond the line its normal points the other way: try the flipped face when the
-        # viewer may be outside (near the line, or the flags disagree).
+        # viewer may be outside (two lines seen, near the line, or outside by either guess).
         coord = x if axis == "x" else y
-        near = abs(coord - value) < 3.0 or (prior is not None and abs(
-            (prior[0] if axis == "x" else prior[1]) - value) < 3.0)
-        if near or len(objects) < 8:
+        maybe_out = (lines_seen > 1 or abs(coord - value) < 3.0 or abs(x) > 52.0 or abs(y) > 33.5
+                     or (prior is not None and (abs(prior[0]) > 50.0 or abs(prior[1]) > 31.0)))
+        if maybe_out:
             _, _, spread, _ = _position(seen, face, True)
             face2 = norm_deg(face + 180.0)
             x2, y2, spread2, sigma2 = _position(seen, face2, True)

@@ -218,12 +218,16 @@ def tackle(wm: WorldModel, cmds: Commands, toward: tuple[float, float] = (HALF_L
 
 
 def can_catch(wm: WorldModel) -> bool:
-    """Whether this goalie could catch the ball now (in reach, in play, ban over)."""
-    if not wm.goalie or not wm.mode.play_on or wm.ball.lost:
+    """Whether this goalie could catch the ball now: in reach, no more than 90 degrees off
+    the body (the catch direction's limit), in play, in the own penalty area, ban over."""
+    if not wm.goalie or not wm.mode.play_on or wm.ball.lost or wm.me.catch_ban > 0:
         return False
     me, b = wm.me, wm.ball
     d = math.hypot(b.x - me.x, b.y - me.y)
-    return d <= me.ptype.catch_reach(wm.rules) - 0.05 and b.x < -HALF_LENGTH + 16.3 and abs(b.y) < 20.0
+    if d > me.ptype.catch_reach(wm.rules) - 0.05:
+        return False
+    rel = norm_deg(math.atan2(b.y - me.y, b.x - me.x) * RAD - me.body)
+    return abs(rel) < 88.0 and b.x < -HALF_LENGTH + 16.3 and abs(b.y) < 20.0
 
 
 def catch(wm: WorldModel, cmds: Commands) -> None:
@@ -258,6 +262,16 @@ def look_at(wm: WorldModel, cmds: Commands, x: float, y: float) -> None:
     cmds.turn_neck(target - me.neck)
 
 
+def view_for_ball(wm: WorldModel, cmds: Commands, near: float = 12.0) -> None:
+    """Narrow view (a see every cycle, 60 degrees) with the ball near, normal (every other
+    cycle, 120 degrees) otherwise; sent only when the width should change."""
+    b = wm.ball
+    close = wm.ball_age() < 6 and math.hypot(b.x - wm.me.x, b.y - wm.me.y) < near
+    want = "narrow" if close else "normal"
+    if want != wm.view_width:
+        cmds.change_view(want)
+
+
 def scan(wm: WorldModel, cmds: Commands) -> None:
     """Sweep the neck from side to side, a view width per see, to find the ball and players."""
     r = wm.rules
@@ -276,4 +290,4 @@ def face_ball_or_scan(wm: WorldModel, cmds: Commands, max_age: int = 3) -> None:
 
 __all__ = ["stamina_power", "turn_to", "turn_to_point", "go_to", "intercept_point", "intercept",
            "teammate_reach", "opponent_reach", "tackle_probability", "tackle", "can_catch", "catch",
-           "goalie_spot", "look_at", "scan", "face_ball_or_scan"]
+           "goalie_spot", "look_at", "view_for_ball", "scan", "face_ball_or_scan"]

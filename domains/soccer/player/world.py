@@ -194,12 +194,14 @@ class WorldModel:
     # ---- what the player sent -------------------------------------------------------------------
 
     def sent(self, turn: float = 0.0, kick: tuple[float, float] | None = None,
-             move: tuple[float, float] | None = None) -> None:
+             move: tuple[float, float] | None = None, catch: bool = False) -> None:
         """Tell the model the body command sent this cycle (turn moment, kick power and
-        direction, or move target), so it predicts its effect until the next see."""
+        direction, move target, or a catch), so it predicts its effect until the next see."""
         self._sent_turn = turn
         self._sent_kick = kick
         self._sent_move = move
+        if catch:
+            self.me.catch_ban = self.rules.catch_ban_cycle
 
     # ---- sensations -------------------------------------------------------------------------------
 
@@ -275,7 +277,10 @@ class WorldModel:
         t = (me.body + me.neck + m["speed_dir"]) * DEG
         me.vx, me.vy = speed * math.cos(t), speed * math.sin(t)
         me.collided = bool(m["collision"])
+        ball_hit = "ball" in m["collision"]
         me.tackle_expires = m["tackle"]["expires"]
+        if me.catch_ban > 0:
+            me.catch_ban -= 1
         if self._sent_move is not None:
             me.x, me.y = self._sent_move
         elif not self.mode.before_kick_off or me.speed > 0:
@@ -283,6 +288,9 @@ class WorldModel:
             me.y += me.vy / pt.player_decay
         me.sigma += 0.1 * speed
         self._predict_ball()
+        if ball_hit:  # the server turned the ball back: vel *= -0.1 after the collision
+            self.ball.vx *= -0.1
+            self.ball.vy *= -0.1
         decay = 0.4
         for p in self.players:
             p.x += p.vx

@@ -93,6 +93,7 @@ class BasePlayer(PlayerAgent):
             self._goalie(wm, cmds)
         else:
             self._play_on(wm, cmds)
+        skills.view_for_ball(wm, cmds)
         skills.face_ball_or_scan(wm, cmds)
 
     # ---- positions --------------------------------------------------------------------------------------
