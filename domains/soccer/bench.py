@@ -5,8 +5,9 @@ noise on and the ``.rcg``/``.rcl`` written to a temporary folder, and reports
 cycles per second of wall time, the process's CPU time (which a loaded
 machine inflates less), and the CPU time per cycle spent in the server's
 parts: physics, referee, vision (see, sense_body, see_global), messages
-(hearing, rendering, delivering to agents) and logs, plus the rest (the
-kernel and the agents' thinking).
+(hearing, rendering, delivering to agents) and logs, the players' think
+where they report it (the player library's agents do), plus the rest (the
+kernel and other agents' thinking).
 """
 
 from __future__ import annotations
@@ -24,14 +25,22 @@ def register(bsub: argparse._SubParsersAction) -> None:
     b.add_argument("--half-time", type=int, default=300, help="seconds per half (300: 3000 cycles)")
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--no-digest", action="store_true", help="do not digest the events")
-    b.add_argument("--protocol", choices=("text", "data"), default="text")
+    b.add_argument("--protocol", choices=("text", "data"), default=None,
+                   help="what the players are sent (default: text for chasers, each team's choice "
+                   "otherwise)")
+    b.add_argument("--left", default="chasers", help="left team (default chasers)")
+    b.add_argument("--right", default="chasers", help="right team (default chasers)")
+    b.add_argument("--coach", default=None, metavar="NAME", help="an online coach for the left team")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=cmd_bench_soccer)
 
 
 def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
-                 protocol: str = "text") -> dict[str, Any]:
-    """Play one chasers-vs-chasers game and return the timings (see the module docstring)."""
+                 protocol: str | None = "text", left: str = "chasers", right: str = "chasers",
+                 coach: str | None = None) -> dict[str, Any]:
+    """Play one game (chasers vs chasers unless ``left``/``right`` say otherwise) and return
+    the timings (see the module docstring); ``players_think`` is the in-process players'
+    own time in ``think`` where they report it (``PlayerAgent.think_s``)."""
     from domains.soccer.cli import match_config
     from domains.soccer.server.world import SoccerWorld
     from mpades.canonical import Recorder
@@ -41,8 +50,8 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
 
     with tempfile.TemporaryDirectory() as tmp:
         world = {"half_time": half_time, "extra_half_time": 0, "log_dir": tmp}
-        config = parse_config(match_config("chasers", "chasers", seed=seed, world=world,
-                                           protocol=protocol))
+        config = parse_config(match_config(left, right, seed=seed, world=world, protocol=protocol,
+                                           coaches={"l": coach} if coach else None))
         prepared = build(config)
         engine = Engine(prepared.world, prepared.agents, end_time=config.end_time, seed=seed,
                         recorder=Recorder() if digest else None)
@@ -56,7 +65,10 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
         cycles = soccer.metrics()["cycles"]
         timing = dict(soccer.stadium.timing)
     parts = {k: round(1e6 * v / steps, 1) for k, v in timing.items()}
-    parts["kernel_and_agents"] = round(1e6 * (cpu - sum(timing.values())) / steps, 1)
+    think = sum(getattr(e.agent, "think_s", 0.0) for e in prepared.agents)
+    if think:
+        parts["players_think"] = round(1e6 * think / steps, 1)
+    parts["kernel_and_agents"] = round(1e6 * (cpu - sum(timing.values()) - think) / steps, 1)
     return {
         "cycles": cycles, "steps": steps, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
         "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts,
@@ -65,13 +77,15 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
 
 
 def cmd_bench_soccer(args: argparse.Namespace) -> int:
-    result = bench_soccer(args.half_time, args.seed, not args.no_digest, args.protocol)
+    protocol = args.protocol or ("text" if {args.left, args.right} == {"chasers"} else None)
+    result = bench_soccer(args.half_time, args.seed, not args.no_digest, protocol, args.left,
+                          args.right, args.coach)
     if args.json:
         print(json.dumps(result, indent=2))
         return 0
-    print(f"soccer: {result['steps']} steps ({result['cycles']} cycles) in {result['wall_s']} s "
-          f"({result['cpu_s']} s of CPU) = {result['cycles_per_s']} cycles/s, "
-          f"score {result['score'][0]}-{result['score'][1]}")
+    print(f"soccer {args.left} vs {args.right}: {result['steps']} steps ({result['cycles']} "
+          f"cycles) in {result['wall_s']} s ({result['cpu_s']} s of CPU) = "
+          f"{result['cycles_per_s']} cycles/s, score {result['score'][0]}-{result['score'][1]}")
     for part, us in result["us_per_cycle"].items():
         print(f"  {part:18} {us:8.1f} us/cycle")
     return 0

@@ -10,6 +10,7 @@ only.  The agent's params are those of its ``[[agents]]`` entry: ``team``
 
 from __future__ import annotations
 
+from time import thread_time
 from typing import Any
 
 from domains.soccer.player.commands import Commands
@@ -24,6 +25,8 @@ class PlayerAgent(Agent):
         self.params = params
         self.wm: WorldModel | None = None
         self.cmds = Commands()
+        #: CPU seconds (this thread's) spent in think so far (benchmarks: the players' share)
+        self.think_s = 0.0
 
     def setup(self, ctx: AgentSetup) -> None:
         super().setup(ctx)
@@ -31,18 +34,19 @@ class PlayerAgent(Agent):
         self.wm = WorldModel(str(team), goalie=ctx.role == "goalie")
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
+        t0 = thread_time()
         wm = self.wm
         assert wm is not None, "PlayerAgent.think before setup"
         wm.update(sensation)
-        if not wm.ready or not sensation:
-            return
-        cmds = self.cmds
-        cmds.clear()
-        self.play(wm, cmds)
-        cmds.tell(wm)
-        text = cmds.text()
-        if text:
-            ctx.act(text)
+        if wm.ready and sensation:
+            cmds = self.cmds
+            cmds.clear()
+            self.play(wm, cmds)
+            cmds.tell(wm)
+            text = cmds.text()
+            if text:
+                ctx.act(text)
+        self.think_s += thread_time() - t0
 
     def play(self, wm: WorldModel, cmds: Commands) -> None:
         """Decide this cycle's commands from ``wm`` into ``cmds`` (override this)."""
