@@ -278,7 +278,7 @@ class BasePlayer(PlayerAgent):
             self.execute(wm, cmds, self.advise(wm, candidates, choose(candidates)))
             return
         cycles, x, y = skills.intercept_point(wm)
-        mine, fastest = skills.teammate_reach(wm)
+        _, fastest = skills.teammate_reach(wm)
         danger = x < -PENALTY_X + 1.0 and abs(y) < 19.0
         if danger and (fastest == wm.unum or cycles < 4):
             skills.intercept(wm, cmds)
@@ -286,9 +286,6 @@ class BasePlayer(PlayerAgent):
         gx, gy = skills.goalie_spot(wm)
         if not skills.go_to(wm, cmds, gx, gy, tolerance=0.6):
             skills.turn_to_point(wm, cmds, b.x, b.y)
-
-    def finish(self) -> None:  # noqa: D401 - mpades hook (optional)
-        """Nothing to clean up."""
 
 
 def _rank_near(wm: WorldModel, x: float, y: float, exclude_goalie: bool = False) -> int:

@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from domains.soccer.player import skills
 from domains.soccer.player.field import HALF_LENGTH, HALF_WIDTH
 from domains.soccer.player.geom import RAD
-from domains.soccer.player.kicking import max_kick_speed
 from domains.soccer.player.tactics import best_shot, lane_margin, nearest_opponent, pass_options
 from domains.soccer.player.world import WorldModel
 from domains.soccer.teams.base_style import BaseStyle
@@ -102,7 +101,7 @@ def off_ball_candidates(wm: WorldModel, style: BaseStyle, home: tuple[float, flo
     out: list[Action] = [Action("home", home[0], home[1], score=0.0)]
     if wm.ball_age() > 20:
         return out
-    mine, fastest = skills.teammate_reach(wm)
+    _, fastest = skills.teammate_reach(wm)
     if fastest == wm.unum:
         _, x, y = skills.intercept_point(wm)
         out.append(Action("intercept", x, y, score=5.0))
@@ -133,9 +132,3 @@ def choose(actions: list[Action]) -> Action:
             best = a
     return best
 
-
-def kick_speed_ok(wm: WorldModel, a: Action) -> bool:
-    """Whether the ball can be sent toward the action's target at all (not blocked by the
-    kick model this cycle): used to prefer a hold over a hopeless kick."""
-    b = wm.ball
-    return max_kick_speed(wm, math.atan2(a.y - b.y, a.x - b.x) * RAD) > 0.3
