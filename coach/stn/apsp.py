@@ -100,3 +100,22 @@ def minimal_network(stn: STN, method: str = DEFAULT_METHOD) -> np.ndarray:
     if np.any(np.diag(d) < 0):
         raise Inconsistent(stn.conflict())
     return d
+
+
+def tighten(distance: np.ndarray, i: int, j: int, lo: float, hi: float) -> np.ndarray | None:
+    """The minimal network after adding ``lo <= X[j] - X[i] <= hi``, in ``O(n^2)``.
+
+    ``distance`` is a minimal network (left unchanged).  Returns ``None`` if the
+    new constraint contradicts it: ``[lo, hi]`` misses ``[-d[j, i], d[i, j]]``.
+    For a planner that adds constraints one at a time, this replaces a full
+    all-pairs computation per step.
+    """
+    if lo > hi:
+        raise ValueError(f"lo {lo:g} > hi {hi:g}")
+    d = np.array(distance, dtype=float, copy=True)
+    if hi < -d[j, i] or lo > d[i, j]:
+        return None
+    for u, v, w in ((i, j, hi), (j, i, -lo)):
+        if w < d[u, v]:  # a shorter u -> v: every a -> u -> v -> b may now be shorter
+            np.minimum(d, d[:, u, None] + w + d[None, v, :], out=d)
+    return d

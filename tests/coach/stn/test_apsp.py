@@ -118,3 +118,29 @@ def test_raw_algorithms_report_negative_cycles_their_own_way():
 def test_unknown_method():
     with pytest.raises(ValueError, match="unknown method"):
         minimal_network(STN(2), method="dijkstra")
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_tighten_equals_recomputing_and_detects_contradictions(seed):
+    from coach.stn import tighten
+
+    rng = np.random.default_rng(700 + seed)
+    refused = 0
+    for _ in range(10):
+        n = int(rng.integers(2, 15))
+        stn = random_stn(rng, n, n, consistent=True)
+        d = minimal_network(stn)
+        for _ in range(3 * n):
+            i, j = (int(v) for v in rng.integers(n, size=2))
+            mid = float(rng.integers(-40, 41))
+            lo, hi = mid - float(rng.integers(0, 6)), mid + float(rng.integers(0, 6))
+            new = tighten(d, i, j, lo, hi)
+            trial = STN(stn.points, [*stn.constraints, (i, j, lo, hi)])
+            if new is None:
+                assert trial.conflict() is not None
+                refused += 1
+                continue
+            stn = trial
+            np.testing.assert_array_equal(new, minimal_network(stn))
+            d = new
+    assert refused >= 5
