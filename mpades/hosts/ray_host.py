@@ -83,7 +83,7 @@ class RayHost:
         self.actors: dict[str, Any] = {}      # group -> actor handle
         self.group_of: dict[str, str] = {}    # agent -> group
         self.dead: dict[str, str] = {}        # group -> reason
-        self.pending: dict[str, tuple[Any, float]] = {}
+        self.in_flight: dict[str, tuple[Any, float]] = {}
         self.placement: dict[str, str] = {}   # group -> node name
         self._started_ray = False
 
@@ -93,9 +93,9 @@ class RayHost:
             import ray
         except ImportError:
             raise HostError("hosts kind 'ray' needs Ray: pip install 'mpades[ray]'") from None
-        for rt in agents:
-            if rt.command:
-                raise HostError(f"agent {rt.name!r}: command agents run on subprocess hosts, "
+        for state in agents:
+            if state.command:
+                raise HostError(f"agent {state.name!r}: command agents run on subprocess hosts, "
                                 "not on Ray")
         self._ray = ray
         if not ray.is_initialized():
@@ -111,18 +111,18 @@ class RayHost:
                 raise HostError(f"cannot reach the Ray cluster: {exc}") from None
             self._started_ray = True
         by_group: dict[str, list[AgentState]] = {}
-        for rt in agents:
-            by_group.setdefault(rt.group or rt.name, []).append(rt)
+        for state in agents:
+            by_group.setdefault(state.group or state.name, []).append(state)
         actor_cls = ray.remote(AgentGroupActor)
-        for key, rts in by_group.items():
+        for key, members in by_group.items():
             init = {"type": "init", "protocol": PROTOCOL_VERSION,
-                    "agents": [init_spec(rt, seed, tick_seconds) for rt in rts]}
+                    "agents": [init_spec(state, seed, tick_seconds) for state in members]}
             # num_cpus=0: an actor that mostly waits must not block others from being
             # placed; SPREAD deals groups over the cluster's nodes.
             self.actors[key] = actor_cls.options(num_cpus=0,
                                                  scheduling_strategy="SPREAD").remote(init)
-            for rt in rts:
-                self.group_of[rt.name] = key
+            for state in members:
+                self.group_of[state.name] = key
         refs = {key: actor.ready.remote() for key, actor in self.actors.items()}
         for key, ref in refs.items():
             try:
@@ -131,46 +131,46 @@ class RayHost:
             except Exception as exc:  # the actor failed to build its agents
                 self._kill(key, f"failed to start: {_reason(exc)}")
 
-    def submit(self, rt: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
+    def submit(self, state: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
         """Call the actor's ``think``; the reference is waited on in :meth:`collect`."""
-        key = self.group_of[rt.name]
+        key = self.group_of[state.name]
         if key in self.dead:
-            store_error(rt, self.dead[key])
+            store_error(state, self.dead[key])
             return
-        rt.cycle.ready = False
-        msg = {"type": "think", "agent": rt.name, "cycle": rt.cycle.serial, "time": t, "sent": sent,
+        state.cycle.ready = False
+        msg = {"type": "think", "agent": state.name, "cycle": state.cycle.serial, "time": t, "sent": sent,
                "woken": woken, "sensation": sensation}
-        self.pending[rt.name] = (self.actors[key].think.remote(msg), time.monotonic())
+        self.in_flight[state.name] = (self.actors[key].think.remote(msg), time.monotonic())
 
-    def collect(self, rt: AgentState) -> None:
+    def collect(self, state: AgentState) -> None:
         """Wait for the result within the think budget; faults lose the whole group."""
-        key = self.group_of[rt.name]
-        ref, sent = self.pending.pop(rt.name, (None, 0.0))
+        key = self.group_of[state.name]
+        ref, sent = self.in_flight.pop(state.name, (None, 0.0))
         if key in self.dead or ref is None:
-            store_error(rt, self.dead.get(key, "lost"))
+            store_error(state, self.dead.get(key, "lost"))
             return
         remaining = max(0.0, sent + self.options.think_budget_s - time.monotonic())
         try:
             msg = self._ray.get(ref, timeout=remaining)
         except self._ray.exceptions.GetTimeoutError:
-            self._kill(key, f"hung: {rt.name} gave no result within "
+            self._kill(key, f"hung: {state.name} gave no result within "
                             f"{self.options.think_budget_s:g} s of wall time")
-            store_error(rt, self.dead[key])
+            store_error(state, self.dead[key])
             return
         except Exception as exc:
             self._kill(key, f"crashed: Ray actor of group {key!r} failed: {_reason(exc)}")
-            store_error(rt, self.dead[key])
+            store_error(state, self.dead[key])
             return
         if msg["type"] == "error":
-            store_error(rt, str(msg["message"]), msg.get("traceback"))
+            store_error(state, str(msg["message"]), msg.get("traceback"))
             return
         try:
             actions = validate_done(msg)
         except ProtocolError as exc:
             self._kill(key, f"protocol error: {exc}")
-            store_error(rt, self.dead[key])
+            store_error(state, self.dead[key])
             return
-        store_result(rt, actions, msg["wakes"], msg["cpu_ns"], msg["spent"], msg.get("returned"),
+        store_result(state, actions, msg["wakes"], msg["cpu_ns"], msg["spent"], msg.get("returned"),
                      msg.get("metrics"))
 
     def close(self) -> None:

@@ -45,7 +45,7 @@ class _Group:
     def __init__(self, key: str, command: list[str], agents: list[AgentState], env: dict[str, str],
                  max_message: int) -> None:
         self.key = key
-        self.agents = {rt.name: rt for rt in agents}
+        self.agents = {state.name: state for state in agents}
         # A session of its own: Ctrl-C on the terminal goes to the engine only, and
         # killpg reaches everything the agent forked.
         self.proc = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
@@ -95,25 +95,25 @@ class SubprocessHost:
     def start(self, agents: list[AgentState], seed: int, tick_seconds: float = 0.01) -> None:
         """Start one process per group and set every agent up; failures lose the agents."""
         by_group: dict[str, list[AgentState]] = {}
-        for rt in agents:
-            by_group.setdefault(rt.group or rt.name, []).append(rt)
+        for state in agents:
+            by_group.setdefault(state.group or state.name, []).append(state)
         env = self._env()
         python = self.options.python or sys.executable
-        for key, rts in by_group.items():
+        for key, members in by_group.items():
             # -P: `python -m` would otherwise put the working dir first on sys.path.
-            command = rts[0].command or [python, "-P", "-m", "mpades.hosts.worker"]
+            command = members[0].command or [python, "-P", "-m", "mpades.hosts.worker"]
             try:
-                g = _Group(key, list(command), rts, env, self.options.max_message_bytes)
+                g = _Group(key, list(command), members, env, self.options.max_message_bytes)
             except OSError as exc:
                 self.close()
-                raise HostError(f"agent {rts[0].name!r}: cannot start {command[0]!r}: "
+                raise HostError(f"agent {members[0].name!r}: cannot start {command[0]!r}: "
                                 f"{exc.strerror}") from None
             self.groups.append(g)
             self.selector.register(g.rfd, selectors.EVENT_READ, g)
-            for rt in rts:
-                self.by_agent[rt.name] = g
+            for state in members:
+                self.by_agent[state.name] = g
             init = {"type": "init", "protocol": PROTOCOL_VERSION,
-                    "agents": [init_spec(rt, seed, tick_seconds) for rt in rts]}
+                    "agents": [init_spec(state, seed, tick_seconds) for state in members]}
             self._send(g, init)
         deadline = time.monotonic() + self.options.startup_timeout_s
         for g in self.groups:
@@ -146,22 +146,22 @@ class SubprocessHost:
 
     # ---- think cycles --------------------------------------------------------
 
-    def submit(self, rt: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
+    def submit(self, state: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
         """Send a think request; results are read later by :meth:`collect`."""
-        g = self.by_agent[rt.name]
+        g = self.by_agent[state.name]
         if g.dead is not None:
-            store_error(rt, g.dead)
+            store_error(state, g.dead)
             return
-        rt.cycle.ready = False
-        g.sent_at[rt.name] = time.monotonic()
-        self._send(g, {"type": "think", "agent": rt.name, "cycle": rt.cycle.serial, "time": t,
+        state.cycle.ready = False
+        g.sent_at[state.name] = time.monotonic()
+        self._send(g, {"type": "think", "agent": state.name, "cycle": state.cycle.serial, "time": t,
                        "sent": sent, "woken": woken, "sensation": sensation})
 
-    def collect(self, rt: AgentState) -> None:
-        """Wait for ``rt``'s current cycle, within the think budget."""
-        g = self.by_agent[rt.name]
-        key = (rt.name, rt.cycle.serial)
-        deadline = g.sent_at.get(rt.name, time.monotonic()) + self.options.think_budget_s
+    def collect(self, state: AgentState) -> None:
+        """Wait for ``state``'s current cycle, within the think budget."""
+        g = self.by_agent[state.name]
+        key = (state.name, state.cycle.serial)
+        deadline = g.sent_at.get(state.name, time.monotonic()) + self.options.think_budget_s
         # Spin briefly before sleeping: a quick answer then costs no wake-up of an idle core.
         spin_until = time.perf_counter() + SPIN_S
         while key not in g.results and g.dead is None and time.perf_counter() < spin_until:
@@ -169,15 +169,15 @@ class SubprocessHost:
                 self._read(k.data)
         while key not in g.results and g.dead is None:
             if not self._pump(deadline):
-                self._kill(g, f"hung: {rt.name} gave no result within "
+                self._kill(g, f"hung: {state.name} gave no result within "
                               f"{self.options.think_budget_s:g} s of wall time")
         msg = g.results.pop(key, None)
         if msg is None:
-            store_error(rt, g.dead or "lost")
+            store_error(state, g.dead or "lost")
         elif msg["type"] == "error":
-            store_error(rt, str(msg["message"]), msg.get("traceback"))
+            store_error(state, str(msg["message"]), msg.get("traceback"))
         else:
-            store_result(rt, msg["_actions"], msg["wakes"], msg["cpu_ns"], msg["spent"],
+            store_result(state, msg["_actions"], msg["wakes"], msg["cpu_ns"], msg["spent"],
                          msg.get("returned"), msg.get("metrics"))
 
     # ---- plumbing ------------------------------------------------------------
@@ -236,8 +236,8 @@ class SubprocessHost:
         if kind not in ("done", "error"):
             raise ProtocolError(f"unexpected {kind!r} message from the agent")
         name, cycle = msg["agent"], msg["cycle"]
-        rt = g.agents.get(name)
-        if rt is None or cycle != rt.cycle.serial or not rt.thinking:
+        state = g.agents.get(name)
+        if state is None or cycle != state.cycle.serial or not state.thinking:
             raise ProtocolError(f"result for {name!r} cycle {cycle!r}, which is not thinking")
         if kind == "done":
             msg["_actions"] = validate_done(msg)
