@@ -54,8 +54,8 @@ class AgentSetup:
 class ThinkContext:
     """The agent's view of one think cycle.  One object is reused for every cycle."""
 
-    __slots__ = ("agent", "now", "woken", "rng", "actions", "wakes", "spent", "fixed", "_used",
-                 "metrics")
+    __slots__ = ("agent", "now", "woken", "rng", "actions", "offsets", "wakes", "spent", "fixed",
+                 "_used", "metrics")
 
     def __init__(
         self, agent: str, rng: np.random.Generator, used: Callable[[], int] | None, fixed: int = 0
@@ -64,7 +64,11 @@ class ThinkContext:
         self.now: SimTime = 0
         self.woken = False
         self.rng = rng
-        self.actions: list[tuple[int, Any]] = []
+        # This cycle's actions (raw, in order) and each one's think ticks used when
+        # sent: two lists, not a tuple per action, so a cycle allocates nothing the
+        # garbage collector tracks (with 10,000 agents it would run all the time).
+        self.actions: list[Any] = []
+        self.offsets: list[int] = []
         self.wakes: list[SimTime] = []
         self.spent = 0
         # A declared clock is just ``fixed + spent``: computed inline, it keeps
@@ -76,7 +80,8 @@ class ThinkContext:
     def act(self, raw: Any) -> None:
         """Send an action, stamped at ``now + used()``."""
         used = self._used
-        self.actions.append((self.fixed + self.spent if used is None else used(), raw))
+        self.offsets.append(self.fixed + self.spent if used is None else used())
+        self.actions.append(raw)
 
     def wake_at(self, t: SimTime) -> None:
         """Ask for a think cycle at time ``t`` (absolute ticks), sensation ``None``.

@@ -60,32 +60,32 @@ class Periodic:
         self.cancelled = True
 
 
-class CycleResult:
-    """An agent's outstanding think cycle: when it started and what it produced.
+class CycleResult(ThinkContext):
+    """An agent's outstanding think cycle: the context it thinks in, and what it produced.
 
-    An agent thinks one cycle at a time, so one object serves all its cycles;
-    ``deadline`` is when the engine applies the result at the latest;
-    ``serial`` counts the cycles sent to a host.  In-process cycles fill it as they run (the
-    agent's :class:`ThinkContext` appends to ``actions`` and ``wakes``);
-    hosts fill it through :func:`mpades.hosts.store_result` and
-    :func:`mpades.hosts.store_error`, and set ``ready`` when they have.
+    An agent thinks one cycle at a time, so one object serves all its cycles,
+    and it is the agent's :class:`ThinkContext` too: the cycle started at
+    ``now``, and the agent's ``ctx.act`` and ``ctx.wake_at`` append to
+    ``actions``, ``offsets`` and ``wakes`` (one hot object per agent, not
+    two).  ``deadline`` is when the engine applies the result at the latest;
+    ``serial`` counts the cycles sent to a host.  Hosts fill it through
+    :func:`mpades.hosts.store_result` and :func:`mpades.hosts.store_error`,
+    and set ``ready`` when they have.
     """
 
-    __slots__ = ("serial", "start", "deadline", "actions", "wakes", "total", "cpu_ns", "error",
-                 "traceback", "ready", "tail_total", "tail_offset", "tail")
+    __slots__ = ("serial", "deadline", "total", "cpu_ns", "error", "traceback", "ready",
+                 "tail_total", "tail_offset", "tail")
 
-    def __init__(self) -> None:
+    def __init__(self, agent: str, rng: np.random.Generator) -> None:
+        super().__init__(agent, rng, None)
         self.serial = 0
-        self.start = 0
         self.deadline = 0
-        self.actions: list[tuple[int, Any]] = []  # (think ticks used when sent, raw action)
-        self.wakes: list[int] = []
         self.total = 0
         self.cpu_ns = 0
         self.error: str | None = None  # set when the cycle failed: the agent is lost
         self.traceback: str | None = None  # the agent's, when it crashed
         self.ready = True  # False while a host still owes the result
-        # the end of the last one-action think line, for (tail_total, tail_offset)
+        # the think line's tail for (tail_total, tail_offset), of a one-action cycle
         self.tail_total = self.tail_offset = -1
         self.tail = ""
 
@@ -148,10 +148,7 @@ class AgentState:
         self.clock = entry.clock
         self.declared = isinstance(entry.clock, DeclaredClock)
         self.host: Host | None = None  # set by the engine for agents not in this process
-        self.cycle = CycleResult()
-        self.ctx = ThinkContext(entry.name, rng, None)
-        self.ctx.actions = self.cycle.actions
-        self.ctx.wakes = self.cycle.wakes
+        self.cycle = self.ctx = CycleResult(entry.name, rng)  # the context is the cycle's
         entry.clock.bind(self.ctx)
         self.report = AgentReport()
         self.keep_latest = entry.pending == "latest"

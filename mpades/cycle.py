@@ -142,27 +142,25 @@ class AgentCycles:
                 continue
             due.append(st)
             st.thinking = True
-            cycle = st.cycle
-            cycle.start = t
+            cycle = st.cycle  # the agent's context too
+            cycle.now = t
             cycle.deadline = deadline
             if st.host is not None:  # think on the agent's host, concurrently; collect at apply
                 cycle.serial += 1
                 st.host.submit(st, t, s, woken, sent)
                 continue
-            # In-process: think now.  The context's action and wake-up lists are the
-            # cycle's own, emptied when the previous cycle was applied.
-            ctx = st.ctx
-            ctx.now = t
-            ctx.woken = woken
-            ctx.spent = 0
+            # In-process: think now.  The context's action and wake-up lists were
+            # emptied when the previous cycle was applied.
+            cycle.woken = woken
+            cycle.spent = 0
             try:
                 if st.declared:  # fixed + spent: no clock calls needed
-                    returned = st.agent.think(ctx, s)
-                    cycle.total = ctx.fixed + ctx.spent
+                    returned = st.agent.think(cycle, s)
+                    cycle.total = cycle.fixed + cycle.spent
                 else:
                     clock = st.clock
                     clock.begin()
-                    returned = st.agent.think(ctx, s)
+                    returned = st.agent.think(cycle, s)
                     cycle.total, cycle.cpu_ns = clock.end()
                 if returned is not None and st.report.returned is None:
                     st.report.returned = type(returned).__name__  # a Gym habit: act via ctx
@@ -211,17 +209,24 @@ class AgentCycles:
                     self.lose(st, cycle.error)
                     continue
                 applied += 1
-                st.report.count(cycle)
+                report = st.report  # counts: think ticks (a histogram), CPU time
+                ticks = report.ticks
+                try:  # a plain dict: its += is a fast path, a Counter's is not
+                    ticks[cycle.total] += 1
+                except KeyError:
+                    ticks[cycle.total] = 1
+                if cycle.cpu_ns:
+                    report.cpu_ns += cycle.cpu_ns
                 if record is not None:
-                    if cycle.start != think_start:
-                        think_start = cycle.start
+                    if cycle.now != think_start:
+                        think_start = cycle.now
                         think_head = f'[{think_start},"think",'
                     record(think_head + self._think_line_tail(st, cycle))
                 if actions:
                     self._schedule_actions(st, cycle)
                 if cycle.wakes:
                     self._schedule_wakes(st, cycle)
-                st.busy_until = cycle.start + cycle.total
+                st.busy_until = cycle.now + cycle.total
                 if deadline is None:
                     insort(st.stale_deadlines, cycle.deadline)
                 if st.waiting:
@@ -279,7 +284,7 @@ class AgentCycles:
         world = self._world
         latency = self._fixed_act_latency
         name = st.name
-        start = cycle.start
+        start = cycle.now
         actions, offsets = cycle.actions, cycle.offsets
         i = 0  # a counter, not zip or range: they cost more than a one-action cycle's work
         for raw in actions:
@@ -323,7 +328,7 @@ class AgentCycles:
 
     def _schedule_wakes(self, st: AgentState, cycle: CycleResult) -> None:
         """Timers for a cycle's wake-up requests, none before ``start + min_act``."""
-        earliest = cycle.start + self._min_act_latency
+        earliest = cycle.now + self._min_act_latency
         for w in cycle.wakes:
             self._queue.push(max(w, earliest), RANK_TIMER, st)
         cycle.wakes.clear()

@@ -1,59 +1,50 @@
-"""The simulation engine: the event loop and the agent cycle.
+"""The simulation engine: the event loop, the world's context and the world's events.
 
-Order of work at one tick ``t`` (kind ranks, lowest first): results of think
-cycles are applied (``apply``), actions take effect (``act``), world events
-(``world``), sensations are created (``sense``), think cycles end
-(``think_end``), sensations arrive (``deliver``), timers fire (``timer``).
-Before the first of them except ``apply`` the world is advanced to ``t``.
-
-A think cycle that starts at ``t_k`` runs on its agent's host at once, but
-its result -- actions, think ticks, wake-ups -- is *applied* at a
-deterministic point: before any event at ``t_k + min_act_latency`` or later
-(none of its actions can take effect sooner), or before the next event that
-concerns the same agent, whichever comes first.  Serial and parallel hosts
-apply results at the same points, so their traces are identical.  An agent
-with sensations already waiting when a cycle starts needs the result by
-``t_k + 1``, because its next cycle may start as soon as this one ends.
+Order of work at one tick ``t`` (kind ranks, lowest first, see
+:mod:`mpades.events`): results of think cycles are applied (``apply``),
+actions take effect (``act``), world events (``world``), sensations are
+created (``sense``), think cycles end (``think_end``), sensations arrive
+(``deliver``), timers fire (``timer``).  Before the first of them except
+``apply`` the world is advanced to ``t``.  The kinds that concern agents --
+starting think cycles and applying their results -- are handled by
+:class:`~mpades.cycle.AgentCycles`.
 
 Every stage works on a whole batch -- the events of one tick and kind -- so
 the common case of many agents sensed at once costs one queue operation per
 stage, not per agent; the per-agent work is only the calls to the world and
 the agent and the few lines that record and schedule their results.  Arrivals
-and actions travel as pairs of lists (agents, payloads), not a tuple per
-event: with ten thousand agents, millions of short-lived tuples would keep
-the garbage collector busy.
+travel as pairs of lists (agents, sensations), actions as one flat list
+(agent, action, agent, action, ...), not a tuple per event: with ten
+thousand agents, millions of short-lived tuples would keep the garbage
+collector busy.
 """
 
 from __future__ import annotations
 
 import time
-from bisect import insort
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from mpades.agent import AgentSetup, action_error
-from mpades.agent_state import (
-    HOST_KINDS,
-    PENDING_POLICIES,
-    AgentEntry,
-    AgentState,
-    CycleResult,
-    Periodic,
-)
+from mpades.agent import AgentSetup
+from mpades.agent_state import HOST_KINDS, PENDING_POLICIES, AgentEntry, AgentState, Periodic
 from mpades.canonical import JSON_ATOMS, NotJSONError, Recorder, encode, to_json
-from mpades.events import EventQueue
+from mpades.cycle import AgentCycles, LatencyError
+from mpades.events import (
+    KIND_NAMES,
+    RANK_APPLY,
+    RANK_DELIVER,
+    RANK_SENSE,
+    RANK_WORLD,
+    EventQueue,
+)
 from mpades.hosts import Host, HostOptions, make_host
-from mpades.think import ReplayError
-from mpades.tracebacks import short_traceback
-from mpades.world import ActionError, AgentInfo, SimTime, WorldModel, validate_latencies
+from mpades.world import AgentInfo, SimTime, WorldModel, validate_latencies
 
 __all__ = ["AgentEntry", "Engine", "LatencyError", "RunStats", "SchedulingError"]
 
-RANK_APPLY, RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(7)
-KIND_NAMES = ("apply", "act", "world", "sense", "think_end", "deliver", "timer")
 
 
 class SchedulingError(RuntimeError):
@@ -66,10 +57,6 @@ class SchedulingError(RuntimeError):
     def __init__(self, message: str, kind: str) -> None:
         super().__init__(message)
         self.kind = kind
-
-
-class LatencyError(RuntimeError):
-    """A world declared a latency below its own declared minimum."""
 
 
 @dataclass
@@ -142,17 +129,11 @@ class Engine:
         self._finished = False
         self._host_options = host_options or HostOptions()
         self._hosts: list[Host] = []
-        self._min_act_latency = world.min_act_latency
         self._sense_latency = world.sense_latency
-        # Most worlds use one act latency; skip the per-action call for them.
-        self._fixed_act_latency = (
-            world.act_latency
-            if type(world).action_latency is WorldModel.action_latency
-            else None
-        )
+        self._cycles = cycles = AgentCycles(self, self._queue)
         # The handler of each event kind, by rank (apply batches are not events: see _process).
         self._handlers = (None, self._do_act, self._do_world, self._do_sense,
-                          self._do_think_end, self._do_deliver, self._do_timer)
+                          cycles.think_end, cycles.deliver, cycles.wake)
 
     # ---- WorldContext -------------------------------------------------------------
 
@@ -269,7 +250,7 @@ class Engine:
 
     def _process(self, t: int, rank: int, batch: list[Any]) -> None:
         if rank == RANK_APPLY:  # applying results neither moves time nor is an event
-            self._apply(t, batch)
+            self._cycles.apply(t, batch)
             return
         self._processing = (t, rank)
         if t != self.now:
@@ -305,23 +286,23 @@ class Engine:
 
     # ---- handlers, one per event kind: each takes a whole batch -------------------
 
-    def _do_act(self, t: int, batch: list[tuple[list[AgentState], list[Any]]]) -> None:
+    def _do_act(self, t: int, batch: list[Any]) -> None:
+        """Actions take effect; ``batch`` is flat: agent, action, agent, action, ..."""
         realize = self.world.realize
         rec = self.recorder
-        record = rec.buffer.append if rec is not None else None
-        head = f'[{t},"act",'
-        for agents, actions in batch:
-            self.events += len(agents)
-            if record is None:
-                for st, action in zip(agents, actions, strict=True):
-                    realize(st.name, action, t)
-                continue
-            for st, action in zip(agents, actions, strict=True):
-                text = action if type(action) is int else encode(action)  # an int is its text
-                record(f"{head}{st.trace_name},{text}]")
+        self.events += len(batch) >> 1
+        pairs = iter(batch)
+        if rec is None:
+            for st, action in zip(pairs, pairs, strict=True):
                 realize(st.name, action, t)
-        if rec is not None:
-            rec.maybe_flush()
+            return
+        record = rec.buffer.append
+        head = f'[{t},"act",'
+        for st, action in zip(pairs, pairs, strict=True):
+            text = action if type(action) is int else encode(action)  # an int is its text
+            record(f"{head}{st.trace_name},{text}]")
+            realize(st.name, action, t)
+        rec.maybe_flush()
 
     def _do_world(self, t: int, batch: list[Any]) -> None:
         on_event = self.world.on_event
@@ -372,282 +353,6 @@ class Engine:
             return to_json(value)
         except NotJSONError:
             return to_json(value, f"world {type(self.world).__name__}: {call}")
-
-    def _do_deliver(self, t: int, batch: list[tuple[list[AgentState], list[Any]]]) -> None:
-        sent = t - self._sense_latency
-        for agents, sensations in batch:
-            idle_from = 0  # the first of a run of idle agents, which start at once
-            for i, st in enumerate(agents):
-                if not st.thinking and t >= st.busy_until and not st.waiting and st.lost is None:
-                    continue
-                if idle_from < i:  # keep start order: start those before this one first
-                    self._start(t, zip(agents[idle_from:i], sensations[idle_from:i], strict=True),
-                                False, sent)
-                self._arrive(st, t, sensations[i], False, sent)
-                idle_from = i + 1
-            if idle_from == 0:
-                self._start(t, zip(agents, sensations, strict=True), False, sent)
-            elif idle_from < len(agents):
-                self._start(t, zip(agents[idle_from:], sensations[idle_from:], strict=True),
-                            False, sent)
-
-    def _do_timer(self, t: int, batch: list[AgentState]) -> None:
-        for st in batch:
-            self._arrive(st, t, None, True, t)
-
-    def _arrive(self, st: AgentState, t: int, s: Any, woken: bool, sent: int) -> None:
-        """A sensation (or a wake-up) for an agent that may be busy."""
-        if st.lost is not None:
-            return
-        if st.thinking:  # its next event is here: the result is needed now
-            self._apply(None, (st,))
-            if st.lost is not None:
-                return
-        if t >= st.busy_until and not st.waiting:
-            self._start(t, ((st, s),), woken, sent)
-            return
-        if st.keep_latest and not woken:
-            self._drop_waiting_sensations(st, t)
-        st.waiting.append((s, woken, sent))
-        if not st.end_scheduled:
-            st.end_scheduled = True
-            self._queue.push(st.busy_until, RANK_THINK_END, st)
-
-    def _drop_waiting_sensations(self, st: AgentState, t: int) -> None:
-        """The ``latest`` policy: a new sensation replaces those still waiting."""
-        waiting = st.waiting
-        kept = [w for w in waiting if w[1]]  # wake-ups are never dropped
-        for _, _, sent in (w for w in waiting if not w[1]):
-            st.report.dropped += 1
-            self.events += 1
-            if self.recorder is not None:
-                self.recorder.add(f'[{t},"drop",{st.trace_name},{sent}]')
-        waiting.clear()
-        waiting.extend(kept)
-
-    def _do_think_end(self, t: int, batch: list[AgentState]) -> None:
-        for st in batch:
-            st.end_scheduled = False
-            if st.lost is None and st.waiting:
-                self._start_waiting(st, t)
-
-    # ---- the agent cycle ----------------------------------------------------------
-
-    def _start(self, t: int, arrivals: Iterable[tuple[AgentState, Any]], woken: bool,
-               sent: int, deadline: int | None = None) -> None:
-        """Start a think cycle at ``t`` for each free ``(agent, sensation)``, in order.
-
-        The results are due at ``deadline``: by default ``t + min_act``, when
-        the first of their actions can take effect.
-        """
-        if deadline is None:
-            deadline = t + self._min_act_latency
-        due = self._queue.batch(deadline, RANK_APPLY)
-        for st, s in arrivals:
-            due.append(st)
-            st.thinking = True
-            cycle = st.cycle
-            cycle.start = t
-            cycle.deadline = deadline
-            if st.host is not None:  # think on the agent's host, concurrently; collect at apply
-                cycle.serial += 1
-                st.host.submit(st, t, s, woken, sent)
-                continue
-            # In-process: think now.  The context's action and wake-up lists are the
-            # cycle's own, emptied when the previous cycle was applied.
-            ctx = st.ctx
-            ctx.now = t
-            ctx.woken = woken
-            ctx.spent = 0
-            try:
-                if st.declared:  # fixed + spent: no clock calls needed
-                    returned = st.agent.think(ctx, s)
-                    cycle.total = ctx.fixed + ctx.spent
-                else:
-                    clock = st.clock
-                    clock.begin()
-                    returned = st.agent.think(ctx, s)
-                    cycle.total, cycle.cpu_ns = clock.end()
-                if returned is not None and st.report.returned is None:
-                    st.report.returned = type(returned).__name__  # a Gym habit: act via ctx
-            except ReplayError:
-                raise
-            except Exception as exc:  # an agent's crash loses the agent, not the run
-                cycle.error = f"crashed: {type(exc).__name__}: {exc}"
-                cycle.traceback = short_traceback(exc)
-
-    def _start_waiting(self, st: AgentState, t: int) -> None:
-        """Start ``st``'s cycle on the first sensation (or wake-up) that waits; with more
-        waiting, its result is due at ``t + 1``, as its next cycle may start then."""
-        s, woken, sent = st.waiting.popleft()
-        self._start(t, ((st, s),), woken, sent, t + 1 if st.waiting else None)
-
-    def _apply(self, deadline: int | None, due: Iterable[AgentState]) -> None:
-        """Apply the finished think cycles of ``due`` (agents, in start order).
-
-        For each: collect it from its host, count it, record its ``think`` line,
-        schedule its actions (each at its stamp plus its act latency) and
-        wake-ups, and start the next cycle if sensations wait.  ``deadline`` is
-        the apply batch's; ``None`` applies an agent's cycle early, at its next
-        event, which leaves a stale entry in the batch at the cycle's deadline.
-        """
-        rec = self.recorder
-        record = rec.buffer.append if rec is not None else None
-        parse = self.world.parse_action
-        fixed_latency = self._fixed_act_latency
-        batch_at = self._queue.batch
-        atoms = JSON_ATOMS
-        act_time = -1  # of the act batch last scheduled into: its agents and actions
-        act_agents: list[AgentState] = []
-        act_actions: list[Any] = []
-        think_time, think_head = -1, ""
-        applied = 0
-        try:
-            for st in due:
-                if st.stale_deadlines and self._is_stale(st, deadline):
-                    continue
-                cycle = st.cycle
-                if not cycle.ready:
-                    st.host.collect(st)
-                st.thinking = False
-                actions = cycle.actions
-                # Actions are JSON data, as they are from every host (one test for one action).
-                if actions and (type(actions[0][1]) not in atoms or len(actions) > 1):
-                    self._make_plain(cycle)
-                if cycle.error is not None:
-                    st.report.traceback = cycle.traceback
-                    self._lose(st, cycle.error)
-                    continue
-                applied += 1
-                start = cycle.start
-                total = cycle.total
-                report = st.report
-                ticks = report.ticks
-                try:  # a plain dict: its += is a fast path, a Counter's is not
-                    ticks[total] += 1
-                except KeyError:
-                    ticks[total] = 1
-                if cycle.cpu_ns:
-                    report.cpu_ns += cycle.cpu_ns
-                if record is not None:
-                    if start != think_time:  # cycles of one batch mostly share a start
-                        think_time, think_head = start, f'[{start},"think",'
-                    if len(actions) == 1 and not cycle.wakes:
-                        # ",total,[offset],[]]" repeats cycle after cycle: format it once
-                        offset = actions[0][0]
-                        if total != cycle.tail_total or offset != cycle.tail_offset:
-                            cycle.tail_total, cycle.tail_offset = total, offset
-                            cycle.tail = f",{total},[{offset}],[]]"
-                        record(f"{think_head}{st.trace_name}{cycle.tail}")
-                    else:
-                        record(self._think_line(st, cycle))
-                if actions:
-                    name = st.name
-                    for offset, raw in actions:
-                        try:
-                            action = parse(name, raw)
-                        except ActionError as exc:
-                            self._reject(st, start + offset, exc)
-                            continue
-                        at = start + offset + (
-                            fixed_latency if fixed_latency is not None
-                            else self._action_latency(name, action))
-                        if at != act_time:
-                            act_time, act_agents, act_actions = at, [], []
-                            batch_at(at, RANK_ACT).append((act_agents, act_actions))
-                        act_agents.append(st)
-                        act_actions.append(action)
-                    report.actions += len(actions)
-                    actions.clear()
-                if cycle.wakes:
-                    self._schedule_wakes(st, cycle)
-                st.busy_until = start + total
-                if deadline is None:
-                    insort(st.stale_deadlines, cycle.deadline)
-                if st.waiting:
-                    self._after_busy_cycle(st)
-        finally:
-            self.events += applied
-        if rec is not None:
-            rec.maybe_flush()
-
-    @staticmethod
-    def _is_stale(st: AgentState, deadline: int | None) -> bool:
-        """Whether this entry of ``st`` at ``deadline`` is that of a cycle applied early.
-
-        An agent's entries come in deadline order and, at one deadline, in start
-        order, so its earliest stale deadline belongs to the first entry seen there.
-        """
-        stale = st.stale_deadlines
-        if deadline is not None and stale[0] == deadline:
-            del stale[0]
-            return True
-        return False
-
-    @staticmethod
-    def _make_plain(cycle: CycleResult) -> None:
-        """Convert a cycle's raw actions to JSON data, or fail the cycle if one is not."""
-        if cycle.error is not None or all(type(raw) in JSON_ATOMS for _, raw in cycle.actions):
-            return
-        try:
-            cycle.actions[:] = [(offset, raw if type(raw) in JSON_ATOMS else to_json(raw))
-                                for offset, raw in cycle.actions]
-        except NotJSONError:
-            cycle.error = action_error([raw for _, raw in cycle.actions])
-
-    @staticmethod
-    def _think_line(st: AgentState, cycle: CycleResult) -> str:
-        """The canonical ``think`` line of a cycle: start, agent, ticks, offsets, wake-ups."""
-        offsets = ",".join([str(a[0]) for a in cycle.actions])
-        wakes = ",".join([str(w) for w in cycle.wakes])
-        return f'[{cycle.start},"think",{st.trace_name},{cycle.total},[{offsets}],[{wakes}]]'
-
-    def _reject(self, st: AgentState, t: int, exc: ActionError) -> None:
-        """``parse_action`` refused an action stamped ``t``: count and record it."""
-        report = st.report
-        report.rejected += 1
-        if report.first_reject is None:
-            report.first_reject = (t, str(exc))
-        self.events += 1
-        if self.recorder is not None:
-            self.recorder.add(f'[{t},"reject",{st.trace_name},{encode(str(exc))}]')
-
-    def _action_latency(self, name: str, action: Any) -> int:
-        """The world's latency for this action, checked against its declared minimum."""
-        latency = self.world.action_latency(name, action)
-        if latency < self._min_act_latency:
-            raise LatencyError(
-                f"world {type(self.world).__name__}: action latency {latency} for agent "
-                f"{name!r} is below its declared min_act_latency {self._min_act_latency}"
-            )
-        return latency
-
-    def _schedule_wakes(self, st: AgentState, cycle: CycleResult) -> None:
-        """Timers for a cycle's wake-up requests, none before ``start + min_act``."""
-        earliest = cycle.start + self._min_act_latency
-        for w in cycle.wakes:
-            self._queue.push(max(w, earliest), RANK_TIMER, st)
-        cycle.wakes.clear()
-
-    def _after_busy_cycle(self, st: AgentState) -> None:
-        """Sensations wait for ``st``: start the next cycle now if this one is over,
-        else when it ends."""
-        if st.busy_until <= self.now:
-            self._start_waiting(st, self.now)
-        elif not st.end_scheduled:
-            st.end_scheduled = True
-            self._queue.push(st.busy_until, RANK_THINK_END, st)
-
-    def _lose(self, st: AgentState, reason: str) -> None:
-        if st.lost is not None:
-            return
-        st.lost = reason
-        st.waiting.clear()
-        self.lost[st.name] = reason
-        self.events += 1
-        if self.recorder is not None:
-            self.recorder.add(f'[{self.now},"lost",{st.trace_name},{encode(reason)}]')
-        self.world.agent_lost(st.name, reason)
 
     # ---- results ------------------------------------------------------------------
 

@@ -25,6 +25,12 @@ RANK_BITS = 3
 RANK_MASK = (1 << RANK_BITS) - 1
 MAX_RANK = RANK_MASK
 
+# The kinds of event the engine schedules, by rank: at one tick, results of think
+# cycles are applied first, then actions take effect, and so on (see mpades.engine).
+KIND_NAMES = ("apply", "act", "world", "sense", "think_end", "deliver", "timer")
+RANK_APPLY, RANK_ACT, RANK_WORLD, RANK_SENSE, RANK_THINK_END, RANK_DELIVER, RANK_TIMER = range(
+    len(KIND_NAMES))
+
 
 def make_key(t: int, rank: int) -> int:
     """The integer order key of ``(t, rank)``: comparing keys compares the pairs."""

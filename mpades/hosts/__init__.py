@@ -44,12 +44,12 @@ class Host(Protocol):
         the run's root seed (see :func:`agent_seed`), ``tick_seconds`` the world's tick."""
         ...
 
-    def submit(self, rt: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
-        """Send the think cycle ``rt`` just started; must not wait for its result."""
+    def submit(self, state: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
+        """Send the think cycle ``state`` just started; must not wait for its result."""
         ...
 
-    def collect(self, rt: AgentState) -> None:
-        """Wait for ``rt``'s current cycle and store its result (or its error) with
+    def collect(self, state: AgentState) -> None:
+        """Wait for ``state``'s current cycle and store its result (or its error) with
         :func:`store_result` or :func:`store_error`."""
         ...
 
@@ -58,40 +58,40 @@ class Host(Protocol):
         ...
 
 
-def store_result(rt: AgentState, raw_actions: list[tuple[int, int, Any]], wakes: list[int],
+def store_result(state: AgentState, raw_actions: list[tuple[int, int, Any]], wakes: list[int],
                  cpu_ns: int, spent: int, returned: Any = None,
                  metrics: dict[str, Any] | None = None) -> None:
-    """Convert a remote cycle's raw amounts to ticks with ``rt``'s clock and store them.
+    """Convert a remote cycle's raw amounts to ticks with ``state``'s clock and store them.
 
     ``returned`` is the type name of a non-None value ``think`` returned (if
     any); ``metrics`` the agent metrics the cycle reported (``ctx.metric``).
     """
-    clock = rt.clock
-    cycle = rt.cycle
+    clock = state.clock
+    cycle = state.cycle
+    cycle.actions[:] = [a[2] for a in raw_actions]
     if isinstance(clock, ReplayClock):
         rec = clock.replay_cycle(len(raw_actions))
-        cycle.actions = [(off, a[2]) for off, a in zip(rec.offsets, raw_actions, strict=True)]
+        cycle.offsets[:] = rec.offsets
         cycle.total = rec.total
     else:
-        cycle.actions = [(clock.ticks_of(c, s), raw) for c, s, raw in raw_actions]
-        cycle.total = max(clock.ticks_of(cpu_ns, spent),
-                          cycle.actions[-1][0] if cycle.actions else 0)
-    cycle.wakes = list(wakes)
+        cycle.offsets[:] = [clock.ticks_of(c, s) for c, s, _ in raw_actions]
+        cycle.total = max(clock.ticks_of(cpu_ns, spent), cycle.offsets[-1] if cycle.offsets else 0)
+    cycle.wakes[:] = wakes
     cycle.cpu_ns = cpu_ns
     cycle.error = None
     cycle.ready = True
-    if isinstance(returned, str) and rt.report.returned is None:
-        rt.report.returned = returned
+    if isinstance(returned, str) and state.report.returned is None:
+        state.report.returned = returned
     if metrics:
-        rt.ctx.metrics.update(metrics)
+        state.ctx.metrics.update(metrics)
 
 
-def store_error(rt: AgentState, reason: str, traceback: Any = None) -> None:
-    """Record that ``rt``'s current cycle failed: the agent will be lost with ``reason``
+def store_error(state: AgentState, reason: str, traceback: Any = None) -> None:
+    """Record that ``state``'s current cycle failed: the agent will be lost with ``reason``
     (``traceback``: the agent's own, as text, when it crashed)."""
-    rt.cycle.error = reason
-    rt.cycle.traceback = traceback if isinstance(traceback, str) else None
-    rt.cycle.ready = True
+    state.cycle.error = reason
+    state.cycle.traceback = traceback if isinstance(traceback, str) else None
+    state.cycle.ready = True
 
 
 def agent_seed(root_seed: int, index: int) -> dict[str, Any]:
@@ -99,9 +99,9 @@ def agent_seed(root_seed: int, index: int) -> dict[str, Any]:
     return {"entropy": int(root_seed), "spawn_key": [index + 1]}
 
 
-def init_spec(rt: AgentState, root_seed: int, tick_seconds: float) -> dict[str, Any]:
+def init_spec(state: AgentState, root_seed: int, tick_seconds: float) -> dict[str, Any]:
     """The ``init`` entry for one agent."""
-    clock = rt.clock
+    clock = state.clock
     if clock.mode == "measured":
         clock_spec: dict[str, Any] = {"mode": "measured", "cpu_scale": clock.cpu_scale}
     elif clock.mode == "declared":
@@ -109,11 +109,11 @@ def init_spec(rt: AgentState, root_seed: int, tick_seconds: float) -> dict[str, 
     else:
         clock_spec = {"mode": "replay"}
     return {
-        "name": rt.name,
-        "role": rt.role,
-        "class": rt.agent_class,
-        "params": rt.params,
-        "seed": agent_seed(root_seed, rt.index),
+        "name": state.name,
+        "role": state.role,
+        "class": state.agent_class,
+        "params": state.params,
+        "seed": agent_seed(root_seed, state.index),
         "clock": clock_spec,
         "tick_seconds": tick_seconds,
     }

@@ -21,7 +21,7 @@ class Watching(CoachAgent):
         before = len(ctx.actions)
         super().think(ctx, sensation)
         self.sent_messages = getattr(self, "sent_messages", [])
-        self.sent_messages.extend(raw for _, raw in ctx.actions[before:])
+        self.sent_messages.extend(ctx.actions[before:])
 
 
 def coached(variant="adaptive", seed=0, predator=None, coach_params=None, **world):

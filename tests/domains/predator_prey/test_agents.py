@@ -50,7 +50,7 @@ def test_q_update_uses_the_outcome_of_the_applied_action():
     agent = QLearningPredator(alpha=0.5, gamma=0.9, epsilon=0.0)
     c = ctx()
     agent.think(c, {"t": 0, "state": 7, "applied": None, "rules": RULES})
-    a0 = c.actions[0][1]["action"]
+    a0 = c.actions[0]["action"]
     agent.think(c, {"t": 1, "state": 8, "applied": 0})
     assert agent.q[7][a0] == pytest.approx(0.5 * (-1 + 0.9 * 0.0))
     # A late action (applied is not our tag) is not learned from.
@@ -59,7 +59,7 @@ def test_q_update_uses_the_outcome_of_the_applied_action():
     assert {k: v for k, v in agent.q.items() if k != 9} == before
     # Capture ends the episode: no bootstrap.
     agent.think(c, {"t": 3, "state": 4, "applied": 2, "ended": {"cause": "capture", "last": 0}})
-    a2 = c.actions[2][1]["action"]
+    a2 = c.actions[2]["action"]
     assert agent.q[9][a2] == pytest.approx(0.5 * -1)
 
 
@@ -72,7 +72,7 @@ def test_advice_is_followed_with_the_trust_probability():
         follows = 0
         for t in range(1, 2001):
             agent.think(c, {"t": t, "state": 3, "applied": None})
-            raw = c.actions[-1][1]
+            raw = c.actions[-1]
             follows += raw["followed"]
             assert raw["followed"] == (raw["action"] == 8) or not raw["followed"]
         assert abs(follows / 2000 - expect) < 0.04
@@ -85,8 +85,8 @@ def test_no_advice_means_followed_is_null_and_greedy_ties_are_random():
     chosen = set()
     for t in range(1, 200):
         agent.think(c, {"t": t, "state": 3, "applied": None})
-        chosen.add(c.actions[-1][1]["action"])
-        assert c.actions[-1][1]["followed"] is None
+        chosen.add(c.actions[-1]["action"])
+        assert c.actions[-1]["followed"] is None
     assert chosen == set(range(9))  # all Q values tie at 0
 
 
