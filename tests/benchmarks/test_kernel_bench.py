@@ -12,6 +12,7 @@ other work slows all three alike.
 
 from __future__ import annotations
 
+import os
 import time
 
 import pytest
@@ -89,7 +90,8 @@ def test_ratio_to_simpy_side_by_side(benchmark):
     },), rounds=1, iterations=1)
     ratio_plain = best["plain"] / best["simpy"]
     ratio_digest = best["digest"] / best["simpy"]
-    benchmark.extra_info.update(simpy_cycles_per_s=round(best["simpy"]),
+    benchmark.extra_info.update(load_average=os.getloadavg()[0],
+                                simpy_cycles_per_s=round(best["simpy"]),
                                 mpades_cycles_per_s=round(best["plain"]),
                                 mpades_digest_cycles_per_s=round(best["digest"]),
                                 ratio_no_digest=round(ratio_plain, 2),
@@ -101,19 +103,19 @@ def test_ratio_to_simpy_side_by_side(benchmark):
 
 @pytest.mark.benchmark(group="kernel-scaling")
 def test_cost_per_cycle_at_10000_agents(benchmark):
-    """About a million cycles each: N=100 to T=100000, N=10000 to T=1000.
+    """About a million cycles each: N=100 to T=100000, N=10000 to T=1000; the cost per
+    cycle at N=10000 is within 1.3x of that at N=100.
 
-    The goal is 1.3x; this machine measures 1.3x-1.5x (CPU time 1.4x): ten
-    thousand agents' states no longer fit in the caches, and the (offset,
-    action) tuple ``ThinkContext.act`` makes per action keeps the collector
-    busy.  Asserted: 1.6x, so the test fails on a regression, not on noise.
+    A cycle allocates nothing the garbage collector tracks (see
+    :mod:`mpades.cycle`), so ten thousand agents do not keep it busy; what
+    remains of the growth is ten thousand agents' state spread over memory.
     """
     best = benchmark.pedantic(best_interleaved, args=({
         "n100": lambda: bench_kernel(100, 100_000, digest=False),
         "n10000": lambda: bench_kernel(10_000, 1_000, digest=False),
-    },), rounds=1, iterations=1)
+    }, 5), rounds=1, iterations=1)
     growth = best["n100"] / best["n10000"]  # cost per cycle at N=10000 relative to N=100
-    benchmark.extra_info.update(cps_100=round(best["n100"]), cps_10000=round(best["n10000"]),
-                                cost_growth=round(growth, 3))
+    benchmark.extra_info.update(load_average=os.getloadavg()[0], cps_100=round(best["n100"]),
+                                cps_10000=round(best["n10000"]), cost_growth=round(growth, 3))
     print(benchmark.extra_info)
-    assert growth <= 1.6
+    assert growth <= 1.3
