@@ -206,7 +206,7 @@ class AgentCycles:
                     self._make_plain(cycle)
                 if cycle.error is not None:
                     st.report.traceback = cycle.traceback
-                    self.lose(st, cycle.error)
+                    self._lose(st, cycle.error)
                     continue
                 applied += 1
                 report = st.report  # counts: think ticks (a histogram), CPU time
@@ -342,7 +342,7 @@ class AgentCycles:
         else:
             self._end_at_busy_until(st)
 
-    def lose(self, st: AgentState, reason: str) -> None:
+    def _lose(self, st: AgentState, reason: str) -> None:
         """Lose ``st`` for ``reason``: record it and tell the world (once)."""
         if st.lost is not None:
             return
