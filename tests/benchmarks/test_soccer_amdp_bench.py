@@ -11,7 +11,7 @@ rather than played because a real full game costs 20 s on a quiet machine and
 far more on this shared one -- 100 of them would be most of an hour -- while
 what the benchmark times, reading show lines and learning from them, costs the
 same for any show lines of the same length.  They are generated once (about a
-second each) and cached in ``$MPADES_BENCH_CACHE`` (default: the system temp
+second of CPU each) and cached in ``$MPADES_BENCH_CACHE`` (default: the system temp
 folder) under ``mpades-soccer-amdp-v1/``, 1.7 GB; delete the folder to
 regenerate.
 
@@ -20,7 +20,8 @@ The timed part is everything ``mpades soccer advise`` does: read every log with
 game, infer and solve the MDP, value the advice, and write and check its
 CLang messages.  The budget is asserted on the process's CPU time, because
 the wall time on this 2-core machine depends on what seven other sessions run
-at the moment; both are reported.
+at the moment; both are reported.  Measured: 17.1 s of CPU, 67 s wall at a load
+average of 17 (601,951 show lines, 24,638 changes of abstract state).
 """
 
 from __future__ import annotations

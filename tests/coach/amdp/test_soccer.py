@@ -22,8 +22,10 @@ from coach.amdp.soccer import (
     mode_owner,
 )
 from coach.amdp.soccer_clang import advice_messages, check_messages, pack_messages, rules, schedule
+from coach.soccer_amdp import AmdpCoach
 from domains.soccer.clang import ChannelLimits, parse
 from domains.soccer.rcg_reader import RcgError, read_rcg, read_rcg_tracks
+from mpades.agent import AgentSetup, ThinkContext
 from tests.coach.amdp.soccer_logs import episode, random_full_game, write_game
 
 A = SoccerAbstraction()  # 6 x 3: columns of 17.5 m, rows of 22.67 m
@@ -231,9 +233,27 @@ def test_online_coach_in_a_real_match(real_match):
     assert said and all(parse(line.split("_Coach: ", 1)[1]) for line in said)
 
 
+def test_online_coach_advises_from_stored_logs_before_kick_off(known_logs):
+    coach = AmdpCoach(team="ours", logs=[str(known_logs[0])])
+    coach.setup(AgentSetup("l-coach", "coach", {}, np.random.default_rng(0), 0.01))
+
+    def think(sensation: list) -> list:
+        ctx = ThinkContext("l-coach", np.random.default_rng(0), None)
+        coach.think(ctx, sensation)
+        return list(ctx.actions)
+
+    first = think(["(init l ok)"])
+    assert first[0] == "(eye on)"
+    assert first[1].startswith("(say (define ") and '(pass "G51")' in first[1]
+    assert think([]) == []  # no second message before the first is answered
+    second = think(["(ok say)"])
+    assert second == ["(say (rule (on a31)))"]
+    assert think(["(ok say)"]) == [] and coach.stats["accepted"] == 2
+
+
 @pytest.fixture(scope="module")
 def real_match(tmp_path_factory, known_logs):
-    """A short real game (half_time=20) of chasers, coached by amdp, learning from a log."""
+    """A short real game (half_time=20) of chasers, coached by amdp learning as it watches."""
     out = tmp_path_factory.mktemp("match")
     r = _mpades("soccer", "match", "--left", "chasers", "--right", "statues", "--coach",
                 "amdp", "--seed", "3", "--out", str(out), "--set", "half_time=20", "--json")
