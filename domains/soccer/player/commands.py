@@ -1,4 +1,4 @@
-"""One cycle's commands: at most one body command, plus neck, view and say.
+"""One cycle's commands: at most one body command, plus neck, view, say and clang.
 
 Skills write into a :class:`Commands`; :meth:`Commands.text` joins them into
 the single message sent to the server (the server takes several commands in
@@ -19,7 +19,7 @@ def _num(x: float) -> str:
 class Commands:
     """The commands of one cycle; a later body command replaces an earlier one."""
 
-    __slots__ = ("body", "neck", "view", "say", "_turn", "_kick", "_move", "kind")
+    __slots__ = ("body", "neck", "view", "say", "clang", "_turn", "_kick", "_move", "kind")
 
     def __init__(self) -> None:
         self.clear()
@@ -31,6 +31,7 @@ class Commands:
         self.neck: str | None = None
         self.view: str | None = None
         self.say: str | None = None
+        self.clang: str | None = None
         self._turn = 0.0
         self._kick: tuple[float, float] | None = None
         self._move: tuple[float, float] | None = None
@@ -85,9 +86,14 @@ class Commands:
         """``(say "MESSAGE")`` (at most 10 characters reach the listeners)."""
         self.say = f'(say "{message}")'
 
+    def clang_versions(self, min_ver: int, max_ver: int) -> None:
+        """``(clang (ver MIN MAX))``: the CLang versions this player understands (the online
+        coach's messages outside them reach it as ``(unsupported_clang)``)."""
+        self.clang = f"(clang (ver {int(min_ver)} {int(max_ver)}))"
+
     def text(self) -> str:
         """All commands of the cycle as one message ("" if none)."""
-        return "".join(c for c in (self.body, self.neck, self.view, self.say) if c)
+        return "".join(c for c in (self.body, self.neck, self.view, self.say, self.clang) if c)
 
     def tell(self, wm: WorldModel) -> None:
         """Tell ``wm`` the body command, for its prediction until the next see."""

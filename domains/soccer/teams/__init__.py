@@ -20,10 +20,12 @@ TEAMS: dict[str, str] = {
     "statues": "domains.soccer.teams.statues:team",
     "chasers": "domains.soccer.teams.chasers:team",
     "base": "domains.soccer.teams.base:team",
+    "advised": "domains.soccer.teams.advised:team",
 }
 
 COACHES: dict[str, str] = {
     "sayer": "domains.soccer.teams.coaches:SayerCoach",
+    "script": "domains.soccer.teams.coaches:ScriptCoach",
     # a coach package plugs in by name only: the domain imports no coach module
     "amdp": "coach.soccer_amdp:AmdpCoach",
 }

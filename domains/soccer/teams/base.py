@@ -41,6 +41,7 @@ from domains.soccer.player.world import WorldModel
 from domains.soccer.teams.base_decide import (
     Action,
     choose,
+    clear_candidate,
     off_ball_candidates,
     on_ball_candidates,
 )
@@ -218,14 +219,17 @@ class BasePlayer(PlayerAgent):
         if waited < SET_PLAY_WAIT and wm.step - wm.mode.since < 60:
             skills.turn_to_point(wm, cmds, HALF_LENGTH, 0.0)
             return
-        passes = [p for p in pass_options(wm, 5.0, 40.0) if p.margin > 0.5]
-        if passes:
-            p = max(passes, key=lambda p: p.x + 2.0 * min(p.margin, 4.0))
-            kicking.kick_at(wm, cmds, math.atan2(p.y - b.y, p.x - b.x) * RAD, p.speed)
+        # the best pass forward with a clear lane, else the clearance (scored below every pass)
+        candidates = [Action("pass", p.x, p.y, p.receiver.unum, p.speed, p.x + 2.0 * min(p.margin, 4.0))
+                      for p in pass_options(wm, 5.0, 40.0) if p.margin > 0.5]
+        clear = clear_candidate(wm)
+        clear.score = -math.inf if candidates else 0.0
+        candidates.append(clear)
+        a = self.advise(wm, candidates, choose(candidates))
+        if a.kind in ("pass", "clear", "shoot"):
+            kicking.kick_at(wm, cmds, math.atan2(a.y - b.y, a.x - b.x) * RAD, a.speed)
         else:
-            a = on_ball_candidates(wm, self.style)
-            clear = next(x for x in a if x.kind == "clear")
-            kicking.kick_at(wm, cmds, math.atan2(clear.y - b.y, clear.x - b.x) * RAD, 3.0)
+            self.execute(wm, cmds, a)
         if cmds.kind == "kick":
             self.keep_off_until = wm.step + NO_SECOND_TOUCH
             self.ready_at = -1

@@ -78,12 +78,12 @@ def on_ball_candidates(wm: WorldModel, style: BaseStyle) -> list[Action]:
         out.append(Action("dribble", tx, ty, speed=0.9, score=score))
     if opp_d < 4.0:
         out.append(Action("hold", b.x, b.y, score=-0.5))
-    out.append(_clear(wm))
+    out.append(clear_candidate(wm))
     return out
 
 
-def _clear(wm: WorldModel) -> Action:
-    """Kick long up the pitch where the lane is widest."""
+def clear_candidate(wm: WorldModel) -> Action:
+    """The clearance: a long kick up the pitch where the lane is widest."""
     b = wm.ball
     best = None
     for ty in (-25.0, -12.0, 0.0, 12.0, 25.0):
