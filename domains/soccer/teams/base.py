@@ -223,7 +223,8 @@ class BasePlayer(PlayerAgent):
         candidates = [Action("pass", p.x, p.y, p.receiver.unum, p.speed, p.x + 2.0 * min(p.margin, 4.0))
                       for p in pass_options(wm, 5.0, 40.0) if p.margin > 0.5]
         clear = clear_candidate(wm)
-        clear.score = -math.inf if candidates else 0.0
+        if candidates:
+            clear.score = -math.inf
         candidates.append(clear)
         a = self.advise(wm, candidates, choose(candidates))
         if a.kind in ("pass", "clear", "shoot"):
