@@ -2,7 +2,8 @@
 
 ::
 
-    mpades soccer match --left TEAM --right TEAM [--coach NAME] --seed N --out DIR [--set K=V ...]
+    mpades soccer match --left TEAM --right TEAM [--coach NAME | --advice FILE] --seed N --out DIR
+        [--set K=V ...]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
     mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
     mpades soccer advise LOG.rcg [LOG.rcg ...] [--team NAME] [--out FILE]   (coach.soccer_amdp)
@@ -33,6 +34,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--right", required=True, help="right team")
     m.add_argument("--coach", action="append", default=[], metavar="NAME",
                    help="online coach for the left team (NAME), or SIDE=NAME (l=NAME, r=NAME)")
+    m.add_argument("--advice", action="append", default=[], metavar="FILE",
+                   help="CLang the left team's online coach says (lines 'CYCLE MESSAGE'; the "
+                   "'script' coach), or SIDE=FILE")
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--out", required=True, help="folder for the .rcg, .rcl, summary.json")
     m.add_argument("--set", action="append", default=[], metavar="K=V",
@@ -92,8 +96,10 @@ def _run(config: dict[str, Any], out: Path) -> dict[str, Any]:
 
 def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str] | None = None,
                  world: dict[str, Any] | None = None, protocol: str | None = None,
-                 trace: bool = False) -> dict[str, Any]:
-    """The run config (as a mapping) of a match between two teams."""
+                 trace: bool = False, advice: dict[str, list[tuple[int, str]]] | None = None
+                 ) -> dict[str, Any]:
+    """The run config (as a mapping) of a match between two teams; ``advice`` maps a side to
+    the ``[cycle, message]`` script its online coach says (the ``script`` coach)."""
     from domains.soccer.teams import coach_agent, team_agents
 
     name_l, name_r = left.rpartition(":")[2], right.rpartition(":")[2]
@@ -104,6 +110,9 @@ def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str
     agents += team_agents(right, "r", name_r, **options)
     for side, coach in (coaches or {}).items():
         agents.append(coach_agent(coach, side, name_l if side == "l" else name_r))
+    for side, script in (advice or {}).items():
+        agents.append(coach_agent("script", side, name_l if side == "l" else name_r,
+                                  script=[list(item) for item in script]))
     return {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
             "world": dict(world or {}), "agents": agents}
 
@@ -120,14 +129,33 @@ def _coaches(specs: list[str]) -> dict[str, str]:
     return out
 
 
+def _advice(specs: list[str]) -> dict[str, list[tuple[int, str]]]:
+    from domains.soccer.teams.coaches import ScriptError, read_script
+
+    out = {}
+    for spec in specs:
+        side, eq, path = spec.partition("=")
+        if not eq or side not in ("l", "r"):
+            side, path = "l", spec
+        try:
+            out[side] = read_script(Path(path))
+        except ScriptError as exc:
+            raise UserError(str(exc)) from None
+    return out
+
+
 def cmd_match(args: argparse.Namespace) -> int:
     from domains.soccer.teams import TeamError
 
     out = Path(args.out)
     world = _world_params(args.set, out)
+    coaches, advice = _coaches(args.coach), _advice(args.advice)
+    both = sorted(set(coaches) & set(advice))
+    if both:
+        raise UserError(f"side {both[0]} has both a --coach and --advice (one coach per team)")
     try:
-        config = match_config(args.left, args.right, seed=args.seed, coaches=_coaches(args.coach),
-                              world=world, protocol=args.protocol, trace=args.trace)
+        config = match_config(args.left, args.right, seed=args.seed, coaches=coaches,
+                              world=world, protocol=args.protocol, trace=args.trace, advice=advice)
     except TeamError as exc:
         raise UserError(str(exc)) from None
     summary = _run(config, out)

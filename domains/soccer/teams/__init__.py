@@ -48,11 +48,12 @@ def team_agents(team: str, side: str, name: str | None = None, **options: Any) -
     return factory(side, name or team, **options)
 
 
-def coach_agent(coach: str, side: str, team_name: str) -> dict[str, Any]:
-    """The ``[[agents]]`` entry of the online coach ``coach`` for ``team_name``."""
+def coach_agent(coach: str, side: str, team_name: str, **params: Any) -> dict[str, Any]:
+    """The ``[[agents]]`` entry of the online coach ``coach`` for ``team_name`` (``params``:
+    the coach's own, e.g. a ``script``)."""
     target = COACHES.get(coach, coach if ":" in coach else None)
     if target is None:
         raise TeamError(f"unknown coach {coach!r} (coaches: {', '.join(sorted(COACHES))}, "
                         "or package.module:Class)")
     return {"name": f"{side}-coach", "type": target, "role": "coach",
-            "params": {"team": team_name}}
+            "params": {"team": team_name, **params}}

@@ -15,6 +15,7 @@ limits at work.
 from __future__ import annotations
 
 import re
+from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -30,6 +31,51 @@ DEFAULT_MESSAGES = (
 _TIME = re.compile(r"\((?:see_global|look) (\d+)")
 
 
+class ScriptError(ValueError):
+    """A script file that cannot be read; the message names the file and line."""
+
+
+def script_problem(script: list[tuple[int, str]]) -> tuple[int, str] | None:
+    """(index, reason) of the first entry of ``script`` that is not CLang or goes back in
+    time; None if every entry is good."""
+    from domains.soccer.clang.parser import ClangSyntaxError, parse
+
+    last = 0
+    for k, (cycle, message) in enumerate(script):
+        if cycle < last:
+            return k, f"cycle {cycle} is before the previous entry's {last}"
+        last = cycle
+        try:
+            parse(message)
+        except ClangSyntaxError as exc:
+            return k, f"{message[:40]!r}: {str(exc).splitlines()[0]}"
+    return None
+
+
+def read_script(path: Path) -> list[tuple[int, str]]:
+    """The ``[cycle, message]`` pairs of a script file: one ``CYCLE MESSAGE`` a line (blank
+    lines and ``#`` comments skipped), each message CLang, cycles never going back."""
+    try:
+        lines = path.read_text().splitlines()
+    except OSError as exc:
+        raise ScriptError(f"{path}: {exc.strerror}") from None
+    script: list[tuple[int, str]] = []
+    numbers: list[int] = []
+    for n, line in enumerate(lines, 1):
+        text = line.strip()
+        if not text or text.startswith("#"):
+            continue
+        cycle, _, message = text.partition(" ")
+        if not cycle.isdigit() or not message.strip():
+            raise ScriptError(f"{path}:{n}: expected 'CYCLE MESSAGE', got {text[:40]!r}")
+        script.append((int(cycle), message.strip()))
+        numbers.append(n)
+    problem = script_problem(script)
+    if problem is not None:
+        raise ScriptError(f"{path}:{numbers[problem[0]]}: {problem[1]}")
+    return script
+
+
 class ScriptParams(BaseModel):
     """``script``: ``[cycle, message]`` pairs; ``team``/``protocol`` as for every coach."""
 
@@ -43,17 +89,9 @@ class ScriptParams(BaseModel):
     @field_validator("script")
     @classmethod
     def _clang(cls, script: list[tuple[int, str]]) -> list[tuple[int, str]]:
-        from domains.soccer.clang.parser import ClangSyntaxError, parse
-
-        last = 0
-        for k, (cycle, message) in enumerate(script):
-            if cycle < last:
-                raise ValueError(f"entry {k}: cycle {cycle} is before the previous entry's {last}")
-            last = cycle
-            try:
-                parse(message)
-            except ClangSyntaxError as exc:
-                raise ValueError(f"entry {k} ({message[:40]!r}): {str(exc).splitlines()[0]}") from None
+        problem = script_problem(script)
+        if problem is not None:
+            raise ValueError(f"entry {problem[0]}: {problem[1]}")
         return script
 
 

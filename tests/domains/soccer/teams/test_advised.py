@@ -3,6 +3,7 @@ conditions see, the regions it aims for, and how each directive changes a decisi
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -19,6 +20,7 @@ from domains.soccer.teams.advised_regions import nearest_inside, nearest_outside
 from domains.soccer.teams.advised_state import ModelState
 from domains.soccer.teams.base_decide import Action, off_ball_candidates, on_ball_candidates
 from domains.soccer.teams.coaches import ScriptParams
+from mpades.cli import main
 
 
 def _wm(unum: int = 7, me=(0.0, 0.0), ball=(0.3, 0.0), mates=(), opps=()) -> WorldModel:
@@ -283,3 +285,33 @@ def test_the_team_and_the_script_are_checked_up_front():
         ScriptParams(script=[(0, "(rule (on r))"), (5, "(rule (on")])
     with pytest.raises(ValueError, match="before the previous"):
         ScriptParams(script=[(10, "(rule (on r))"), (5, "(rule (on r))")])
+
+
+def test_match_with_advice_from_a_script_file(tmp_path, capsys):
+    script = tmp_path / "advice.clang"
+    script.write_text("# hold the ball whenever you have it\n"
+                      "0 (define (definerule keep direc ((true) (do our {0} (hold)))))\n"
+                      "0 (rule (on keep))\n")
+    short = ["--set", "half_time=3", "--set", "extra_half_time=0", "--set", "kick_off_wait=2"]
+    out = tmp_path / "game"
+    assert main(["soccer", "match", "--left", "advised", "--right", "statues", "--advice",
+                 str(script), "--out", str(out), "--json", *short]) == 0
+    assert json.loads(capsys.readouterr().out)["coach_messages_l"] == 2
+    summary = json.loads((out / "summary.json").read_text())
+    heard = summary["agent_metrics"]["l5"]["advice"]["heard"]
+    assert heard == [[0, "define"], [0, "rule"]]
+
+
+@pytest.mark.parametrize(("text", "needle"), [
+    ("0 (rule (on keep)\n", "advice.clang:1: '(rule (on keep)': 1:"),
+    ("# fine\n10 (rule (on keep))\n5 (rule (off keep))\n", "advice.clang:3: cycle 5 is before"),
+    ("soon (rule (on keep))\n", "advice.clang:1: expected 'CYCLE MESSAGE'"),
+])
+def test_a_bad_advice_file_is_a_one_line_error(tmp_path, capsys, text, needle):
+    script = tmp_path / "advice.clang"
+    script.write_text(text)
+    assert main(["soccer", "match", "--left", "advised", "--right", "statues", "--advice",
+                 str(script), "--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1
+    assert not (tmp_path / "x").exists()
