@@ -153,7 +153,7 @@ class Orders:
                     q = self.inside(o.action.region, p, o.bindings)
                     if q is not None:
                         # hold the line at R's x, but never stand ahead of the ball
-                        p = (min(q[0], max(wm.ball.x, p[0])), p[1])
+                        p = (min(q[0], wm.ball.x), p[1])
                         break
             for o in self.of(ast.ActOffsideLine):
                 if not o.positive:
