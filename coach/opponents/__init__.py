@@ -1,0 +1,1 @@
+"""Opponent models and their recognition (study S3)."""

@@ -1,0 +1,173 @@
+"""A set play as the opponent models see it: who stood where, where the ball went, who ended where.
+
+:class:`SetPlay` holds the *situation* (the defending opponents' and our
+attackers' positions when the set play is taken, the ball's path over the
+``delta`` cycles that follow, the goal the opponents defend and each
+opponent's running dynamics) and, for an observed set play, where each
+opponent was ``delta`` cycles later.  Positions are in the server's global
+coordinates (metres, x toward the right-hand goal).
+
+Positions can come from anywhere: synthetic generators
+(:mod:`coach.opponents.synthetic`), or a game log through
+:func:`set_plays_from_log`, which is how the soccer teams' games plug in.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from coach.opponents.reach import PlayerDynamics
+from domains.soccer.params import ServerParams, split_params
+from domains.soccer.rcg_reader import RcgLog
+
+#: Half the pitch's length (rcssserver's ``PITCH_LENGTH / 2``; not a server parameter).
+GOAL_X = 52.5
+#: Play modes that start a set play, without the side suffix (``kick_in`` -> ``kick_in_l``).
+SET_PLAY_MODES = ("kick_off", "kick_in", "corner_kick", "goal_kick", "free_kick",
+                  "indirect_free_kick")
+
+
+class SetPlayError(ValueError):
+    """A set play whose arrays do not fit together; the message is one line."""
+
+
+def _points(value: Any, name: str, rows: int | None = None) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise SetPlayError(f"set play: {name} must be an (n, 2) array of positions, got shape "
+                           f"{arr.shape}")
+    if rows is not None and arr.shape[0] != rows:
+        raise SetPlayError(f"set play: {name} has {arr.shape[0]} rows, expected {rows}")
+    if not np.isfinite(arr).all():
+        raise SetPlayError(f"set play: {name} holds a non-finite position")
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class SetPlay:
+    """One set play: the situation and, once observed, the opponents' positions ``delta`` later.
+
+    ``opponents`` (n, 2) and ``attackers`` (m, 2) are the start positions;
+    ``attacker_path`` (delta + 1, m, 2) is where the attackers were at each
+    cycle (default: they stand); ``ball`` (delta + 1, 2) is the ball's path,
+    row 0 at the start; ``goal`` is the point the opponents defend;
+    ``dynamics`` gives each opponent's running dynamics (default: the
+    server's default player); ``observed`` (n, 2) is where the opponents
+    were after ``delta`` cycles, or ``None`` for a situation to predict.
+    """
+
+    opponents: np.ndarray
+    attackers: np.ndarray
+    ball: np.ndarray
+    goal: np.ndarray
+    observed: np.ndarray | None = None
+    attacker_path: np.ndarray | None = None
+    dynamics: tuple[PlayerDynamics, ...] = field(default=())
+    roles: np.ndarray | None = None
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        opp = _points(self.opponents, "opponents")
+        att = _points(self.attackers, "attackers")
+        ball = _points(self.ball, "ball path")
+        if ball.shape[0] < 2:
+            raise SetPlayError("set play: the ball path needs at least 2 positions (delta >= 1)")
+        goal = np.asarray(self.goal, dtype=float).reshape(-1)
+        if goal.shape != (2,):
+            raise SetPlayError(f"set play: goal must be one (x, y) point, got {self.goal!r}")
+        n, delta = opp.shape[0], ball.shape[0] - 1
+        if n == 0:
+            raise SetPlayError("set play: no opponents")
+        observed = None if self.observed is None else _points(self.observed, "observed", n)
+        if self.attacker_path is None:
+            path = np.broadcast_to(att, (delta + 1, *att.shape))
+        else:
+            path = np.asarray(self.attacker_path, dtype=float)
+            if path.shape != (delta + 1, *att.shape):
+                raise SetPlayError(f"set play: attacker_path has shape {path.shape}, expected "
+                                   f"{(delta + 1, *att.shape)}")
+        dyn = self.dynamics or (PlayerDynamics.from_params(),) * n
+        if len(dyn) == 1 and n > 1:
+            dyn = tuple(dyn) * n
+        if len(dyn) != n:
+            raise SetPlayError(f"set play: {len(dyn)} dynamics for {n} opponents")
+        roles = np.arange(n) if self.roles is None else np.asarray(self.roles)
+        if roles.shape != (n,) or not np.issubdtype(roles.dtype, np.integer) or (roles < 0).any():
+            raise SetPlayError(f"set play: roles must be {n} non-negative ints, got {self.roles!r}")
+        for name, value in (("opponents", opp), ("roles", roles), ("attackers", att), ("ball", ball),
+                            ("goal", goal), ("observed", observed), ("attacker_path", path),
+                            ("dynamics", tuple(dyn))):
+            object.__setattr__(self, name, value)
+
+    @property
+    def delta(self) -> int:
+        """Cycles from the start to the observation."""
+        return self.ball.shape[0] - 1
+
+    @property
+    def n_opponents(self) -> int:
+        return self.opponents.shape[0]
+
+    def with_observed(self, observed: Any) -> SetPlay:
+        """The same situation with ``observed`` positions."""
+        return replace(self, observed=np.asarray(observed, dtype=float))
+
+    def reach(self) -> np.ndarray:
+        """(n,) the farthest each opponent can be from its start after ``delta`` cycles."""
+        return np.array([d.reach(self.delta) for d in self.dynamics])
+
+    def steps(self) -> np.ndarray:
+        """(n, delta) the distance each opponent can cover in each cycle, from rest."""
+        return np.array([d.steps(self.delta) for d in self.dynamics])
+
+
+def _side_indices(side: str) -> slice:
+    return slice(0, 11) if side == "l" else slice(11, 22)
+
+
+def set_plays_from_log(log: RcgLog, defending: str, delta: int,
+                       modes: Sequence[str] = SET_PLAY_MODES) -> list[SetPlay]:
+    """Every set play of the other side in ``log``, seen from the ``defending`` side ("l"/"r").
+
+    A set play starts at the last show of one of the attackers' set-play
+    modes (``modes``, e.g. ``kick_in`` for ``kick_in_l`` when the right side
+    defends) before play resumes (``play_on``); it is observed ``delta``
+    shows later if the game is still in ``play_on`` all that while (a set
+    play cut short by a new stoppage is skipped).  The goal defended is
+    ``(-GOAL_X, 0)`` for the left side, ``(GOAL_X, 0)`` for the right side
+    (the server does not swap sides at half time).
+    Each opponent's dynamics are its logged player type's.
+    """
+    if defending not in ("l", "r"):
+        raise ValueError(f"defending side must be 'l' or 'r', got {defending!r}")
+    if delta < 1:
+        raise ValueError(f"delta must be >= 1, got {delta}")
+    attacking = "r" if defending == "l" else "l"
+    wanted = {f"{m}_{attacking}" for m in modes}
+    if not log.shows:
+        return []
+    a = log.arrays()
+    mode = a["play_mode"]
+    types = {t.id: t for t in log.player_types}
+    params = ServerParams(**split_params(log.server_params)[0]) if log.server_params else None
+    dsl, asl = _side_indices(defending), _side_indices(attacking)
+    goal = np.array([-GOAL_X if defending == "l" else GOAL_X, 0.0])
+    plays = []
+    for k in range(len(mode) - 1):
+        if mode[k] not in wanted or mode[k + 1] != "play_on":
+            continue
+        end = k + delta
+        if end >= len(mode) or not (mode[k + 1:end + 1] == "play_on").all():
+            continue
+        dyn = tuple(PlayerDynamics.from_params(params, types.get(int(tid)))
+                    for tid in a["type_id"][k, dsl])
+        plays.append(SetPlay(
+            opponents=a["pos"][k, dsl], attackers=a["pos"][k, asl],
+            ball=a["ball"][k:end + 1, 0:2], goal=goal, observed=a["pos"][end, dsl],
+            attacker_path=a["pos"][k:end + 1, asl], dynamics=dyn,
+            meta={"mode": str(mode[k]), "time": int(a["time"][k])}))
+    return plays
