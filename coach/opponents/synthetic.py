@@ -78,8 +78,9 @@ def random_set_play(rng: np.random.Generator, *, home: np.ndarray = DEFENDING_44
 def simulate_behaviour(targets: np.ndarray, play: SetPlay, rng: np.random.Generator, *,
                        max_reaction: int = 2, power: tuple[float, float] = (0.7, 1.0),
                        params: ServerParams | None = None) -> np.ndarray:
-    """(n, 2) where opponents running at ``targets`` (delta, n, 2) are after ``play.delta`` cycles.
+    """(delta + 1, n, 2) the paths of opponents running at ``targets`` (delta, n, 2).
 
+    Row 0 is the start, row ``k`` the positions after ``k`` cycles.
     Each opponent waits 0..``max_reaction`` cycles, then each cycle
     accelerates toward its target at a fraction of full power drawn from
     ``power`` (never overshooting), its speed capped, gets the server's
@@ -93,6 +94,8 @@ def simulate_behaviour(targets: np.ndarray, play: SetPlay, rng: np.random.Genera
     decay = np.array([dyn.decay for dyn in play.dynamics])
     react = rng.integers(0, max_reaction + 1, n)
     pos, vel = play.opponents.copy(), np.zeros((n, 2))
+    path = np.empty((play.delta + 1, n, 2))
+    path[0] = pos
     for k in range(play.delta):
         gap = targets[k] - pos
         dist = np.hypot(gap[:, 0], gap[:, 1])
@@ -106,8 +109,9 @@ def simulate_behaviour(targets: np.ndarray, play: SetPlay, rng: np.random.Genera
         angle = rng.uniform(-np.pi, np.pi, n)
         vel = vel + noise[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
         pos = pos + vel
+        path[k + 1] = pos
         vel *= decay[:, None]
-    return pos
+    return path
 
 
 def observe(model: MovementModel, play: SetPlay, rng: np.random.Generator,
@@ -135,7 +139,7 @@ def observe(model: MovementModel, play: SetPlay, rng: np.random.Generator,
     else:
         targets = {k: m.targets(play) for k, m in used.items()}
         mixed = np.stack([targets[id(m)][:, i] for i, m in enumerate(chosen)], axis=1)
-        pos = simulate_behaviour(mixed, play, rng, params=params)
+        pos = simulate_behaviour(mixed, play, rng, params=params)[-1]
     if noise > 0.0:
         pos = pos + rng.normal(0.0, noise, pos.shape)
     return play.with_observed(pos)
