@@ -24,11 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from coach.opponents.setplay import GOAL_X
+from coach.opponents.setplay import GOAL_X, HALF_WIDTH
 from domains.soccer.rcg_reader import RcgLog
-
-#: Half the pitch's width (rcssserver's ``PITCH_WIDTH / 2``; not a server parameter).
-HALF_WIDTH = 34.0
 
 
 def own_frame(points: np.ndarray, side: str) -> np.ndarray:

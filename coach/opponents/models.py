@@ -9,11 +9,13 @@ What every model promises (:meth:`MovementModel.predict`):
 
 * **A target per cycle.**  The model names, for each opponent and each cycle
   ``1..delta``, the point the opponent runs toward (:meth:`MovementModel.targets`).
-* **Physics.**  The predicted point is the opponent's pursuit of that target
-  at full power, cycle by cycle, with the per-cycle distances of its
+* **Physics.**  The predicted point is the opponent's pursuit of that target,
+  cycle by cycle, with the per-cycle distances of a full-power run of its
   :class:`~coach.opponents.reach.PlayerDynamics` (from the server's
-  parameters, never a hard-coded speed); it stops on reaching the target.
-  So the predicted point is always within the opponent's reach.
+  parameters, never a hard-coded speed) scaled by the model's ``pace``
+  (1 by default; :func:`~coach.opponents.recognition.fit_pace` fits it to a
+  team); it stops on reaching the target.  So the predicted point is always
+  within the opponent's reach.
 * **Uncertainty that grows with time.**  The distribution is an isotropic
   Gaussian around the predicted point with standard deviation
   ``sqrt(sigma0**2 + (growth * reach)**2)``, where ``reach`` is how far the
@@ -37,6 +39,7 @@ attacker nearest at the start, on the goal side), :class:`ReturnToFormation`
 
 from __future__ import annotations
 
+import copy
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
@@ -46,10 +49,10 @@ from typing import Any
 import numpy as np
 from scipy.stats import ncx2
 
-from coach.opponents.setplay import SetPlay
+from coach.opponents.setplay import GOAL_X, HALF_WIDTH, SetPlay
 
 #: The pitch with its 5 m margins, m^2 (the outlier component's support).
-OUTLIER_AREA = (105.0 + 10.0) * (68.0 + 10.0)
+OUTLIER_AREA = (2 * GOAL_X + 10.0) * (2 * HALF_WIDTH + 10.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,6 +169,14 @@ class MovementModel(ABC):
         if play.observed is None:
             raise ValueError(f"{self.name}: the set play has no observed positions")
         return float(self.predict(play).logpdf(play.observed).sum())
+
+    def with_pace(self, pace: float) -> MovementModel:
+        """A copy of this model running at ``pace`` (0 < pace <= 1)."""
+        if not 0 < pace <= 1:
+            raise ValueError(f"{self.name}: pace must be in (0, 1], got {pace}")
+        model = copy.copy(self)
+        model.pace = pace
+        return model
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}()"

@@ -20,7 +20,7 @@ MAP model is unique.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -128,18 +128,18 @@ def recognise(models: Sequence[MovementModel], plays: Iterable[SetPlay],
     return post
 
 
-def fit_pace(make_model: Callable[[float], MovementModel], plays: Sequence[SetPlay],
-             paces: Sequence[float] = (0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
+def fit_pace(model: MovementModel, plays: Sequence[SetPlay],
+             paces: Sequence[float] = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2)
              ) -> MovementModel:
-    """The model ``make_model(pace)`` whose pace best explains ``plays`` (maximum likelihood).
+    """``model`` at the pace of ``paces`` that best explains ``plays`` (maximum likelihood).
 
     Real teams rarely run at full power from the first cycle of a set play
     (they turn first, react late, save stamina); fitting each model's pace
     on a team's observed set plays before recognition gives every model its
-    best shot.  Ties go to the first pace listed.
+    best shot.  Ties go to the first pace listed (full pace, by default).
     """
     if not plays:
         raise ValueError("fit_pace: no set plays to fit on")
-    models = [make_model(p) for p in paces]
+    models = [model.with_pace(p) for p in paces]
     scores = [sum(m.log_likelihood(play) for play in plays) for m in models]
     return models[int(np.argmax(scores))]

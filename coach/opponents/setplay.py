@@ -24,8 +24,10 @@ from coach.opponents.reach import PlayerDynamics
 from domains.soccer.params import ServerParams, split_params
 from domains.soccer.rcg_reader import RcgLog
 
-#: Half the pitch's length (rcssserver's ``PITCH_LENGTH / 2``; not a server parameter).
+#: Half the pitch's length and width (rcssserver's ``PITCH_LENGTH / 2`` and ``PITCH_WIDTH / 2``;
+#: not server parameters, so not in :mod:`domains.soccer.params`).
 GOAL_X = 52.5
+HALF_WIDTH = 34.0
 #: Play modes that start a set play, without the side suffix (``kick_in`` -> ``kick_in_l``).
 SET_PLAY_MODES = ("kick_off", "kick_in", "corner_kick", "goal_kick", "free_kick",
                   "indirect_free_kick")

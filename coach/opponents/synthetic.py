@@ -30,7 +30,7 @@ from scipy.stats import binomtest
 from coach.opponents.models import MovementModel, standard_models
 from coach.opponents.reach import ball_path, kick_velocity
 from coach.opponents.recognition import ModelPosterior
-from coach.opponents.setplay import GOAL_X, SetPlay
+from coach.opponents.setplay import GOAL_X, HALF_WIDTH, SetPlay
 from domains.soccer.params import ServerParams
 from domains.soccer.teams.formation import KICK_OFF_442
 
@@ -63,11 +63,11 @@ def random_set_play(rng: np.random.Generator, *, home: np.ndarray = DEFENDING_44
     d = int(rng.integers(delta[0], delta[1] + 1))
     spot = np.array([rng.uniform(15.0, 42.0), rng.uniform(-30.0, 30.0)])
     attackers = spot + rng.uniform(-15.0, 15.0, (n_attackers, 2))
-    attackers = np.clip(attackers, [-GOAL_X + 1, -33.0], [GOAL_X - 1, 33.0])
+    attackers = np.clip(attackers, [-GOAL_X + 1, 1 - HALF_WIDTH], [GOAL_X - 1, HALF_WIDTH - 1])
     receiver = attackers[rng.integers(n_attackers)] + rng.uniform(-3.0, 3.0, 2)
     ball = ball_path(spot, kick_velocity(spot, receiver, d, p), d, p)
     start = home + rng.normal(0.0, displacement, home.shape)
-    start = np.clip(start, [-GOAL_X, -34.0], [GOAL_X, 34.0])
+    start = np.clip(start, [-GOAL_X, -HALF_WIDTH], [GOAL_X, HALF_WIDTH])
     roles = np.arange(len(home))
     if n_observed is not None:
         roles = np.sort(np.argsort(np.linalg.norm(start - spot, axis=1), kind="stable")[:n_observed])

@@ -142,6 +142,6 @@ def test_fit_pace_picks_the_pace_that_generated_the_data():
     rng = np.random.default_rng(5)
     truth = FallBack(pace=0.5)
     data = [observe(truth, random_set_play(rng, delta=(15, 25)), rng, "sample") for _ in range(6)]
-    assert fit_pace(lambda pace: FallBack(pace=pace), data).pace == pytest.approx(0.5)
+    assert fit_pace(FallBack(), data).pace == pytest.approx(0.5)
     with pytest.raises(ValueError, match="no set plays"):
-        fit_pace(lambda pace: FallBack(pace=pace), [])
+        fit_pace(FallBack(), [])

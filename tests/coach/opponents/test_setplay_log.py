@@ -41,8 +41,8 @@ def test_statues_hold_in_the_chasers_kick_off(chasers_vs_statues):
 def test_chasers_chase_once_their_pace_is_fitted(chasers_vs_statues):
     """Chasers turn before they run, so at full pace no model fits them; fitted, chasing does."""
     plays = set_plays_from_log(chasers_vs_statues, "l", 10)
-    chase = fit_pace(lambda pace: ChaseBall(pace=pace), plays)
-    fall = fit_pace(lambda pace: FallBack(pace=pace), plays)
+    chase = fit_pace(ChaseBall(), plays)
+    fall = fit_pace(FallBack(), plays)
     assert chase.pace < 1.0
     assert recognise([Hold(), ChaseBall(), FallBack()], plays).recognised == "hold"
     post = recognise([Hold(), chase, fall], plays)
