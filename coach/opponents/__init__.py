@@ -14,7 +14,14 @@
   observation windows with a decision tree.
 """
 
-from coach.opponents.formation import Formation, RegionGrid, assign_roles, learn_formation
+from coach.opponents.formation import (
+    Formation,
+    RegionGrid,
+    assign_roles,
+    learn_formation,
+    match_formations,
+    own_frame,
+)
 from coach.opponents.models import (
     ChaseBall,
     FallBack,
@@ -30,7 +37,8 @@ from coach.opponents.recognition import ModelPosterior, fit_pace, recognise
 from coach.opponents.setplay import SetPlay, SetPlayError, set_plays_from_log
 
 __all__ = [
-    "Formation", "RegionGrid", "assign_roles", "learn_formation", "ChaseBall", "FallBack",
+    "Formation", "RegionGrid", "assign_roles", "learn_formation", "match_formations",
+    "own_frame", "ChaseBall", "FallBack",
     "Hold", "MarkNearest", "MovementModel", "PositionDistribution", "ReturnToFormation",
     "standard_models", "PlayerDynamics", "ball_path", "kick_velocity", "ModelPosterior",
     "fit_pace", "recognise", "SetPlay", "SetPlayError", "set_plays_from_log",
