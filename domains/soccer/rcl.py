@@ -6,7 +6,9 @@ Lines are ``TIME,STOPPAGE<TAB>TEXT`` (``Logger::writeTextLog``) with TEXT
   including its ``(init ...)``),
 * ``Recv TEAM_Coach: ...`` for the online coach (``writeOnlineCoachLog``),
 * ``Recv Coach: ...`` for the trainer (``writeCoachLog``),
-* ``(referee kick_off_l)`` for each referee message (``writeRefereeAudio``).
+* ``(referee kick_off_l)`` for each referee message (``writeRefereeAudio``),
+* ``Lost TEAM_UNUM: REASON`` when a player's agent is lost (crashed, hung past its
+  budget, speaking garbage): mpades knows this, the server cannot; the body stays.
 
 Messages the server sends are not logged, as on the server.  The file is
 ``incomplete.rcl`` and renamed at close like the game log (``text_log_*``
@@ -64,6 +66,10 @@ class RclWriter:
     def trainer(self, state: GameState, message: str) -> None:
         """``Recv Coach: MESSAGE``."""
         self.write(state.time, state.stoppage, f"Recv Coach: {message}")
+
+    def lost(self, state: GameState, team: str, unum: int, reason: str) -> None:
+        """``Lost TEAM_UNUM: REASON``: the player's agent is gone (mpades only)."""
+        self.write(state.time, state.stoppage, f"Lost {team}_{unum}: {reason}")
 
     def referee(self, state: GameState, message: str) -> None:
         """``(referee MESSAGE)``."""

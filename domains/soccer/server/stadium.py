@@ -367,12 +367,19 @@ class Stadium(OnlineCoachDesk):
         s.command_done[i] = True
 
     def disconnect_player(self, i: int) -> None:
-        """``(bye)`` or a lost agent: the player leaves the field, as on the server."""
+        """``(bye)``: the player leaves the field, as on the server."""
         s = self.state
         s.enabled[i] = False
         s.flags[i] = 0
         s.pos[i] = (-3.0 * (i % N_TEAM + 1) * (1 if i < N_TEAM else -1), -37.0)
         s.vel[i] = 0.0
+
+    def player_lost(self, i: int, reason: str) -> None:
+        """Player ``i``'s agent is gone (crashed, hung, garbled): its body stays where it is
+        and does nothing more; the ``.rcl`` gets a ``Lost TEAM_UNUM: REASON`` line."""
+        s = self.state
+        if self.rcl is not None:
+            self.rcl.lost(s, s.team_names[0 if i < N_TEAM else 1], i % N_TEAM + 1, reason)
 
     def _assign_types(self) -> None:
         self._kicked_off = True

@@ -261,7 +261,9 @@ class SoccerWorld(WorldModel):
     def agent_lost(self, agent: str, reason: str) -> None:
         kind, key = self._clients.get(agent, ("", 0))
         if kind == "player" and self.stadium is not None:
-            self.stadium.disconnect_player(key)
+            # As on the server, which cannot tell a dead client from a silent one: the body
+            # stays on the pitch and stops acting; the text log records why.
+            self.stadium.player_lost(key, reason)
         self._pending.pop(agent, None)
 
     def done(self) -> bool:

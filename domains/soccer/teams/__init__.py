@@ -21,6 +21,10 @@ TEAMS: dict[str, str] = {
     "chasers": "domains.soccer.teams.chasers:team",
     "base": "domains.soccer.teams.base:team",
     "advised": "domains.soccer.teams.advised:team",
+    "short_pass": "domains.soccer.teams.opponents:short_pass",
+    "long_ball": "domains.soccer.teams.opponents:long_ball",
+    "dribblers": "domains.soccer.teams.opponents:dribblers",
+    "pressing": "domains.soccer.teams.opponents:pressing",
 }
 
 COACHES: dict[str, str] = {

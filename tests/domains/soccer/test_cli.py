@@ -43,7 +43,7 @@ def test_match_json_and_coach(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--left", "chasers", "--right", "strikers"], "unknown team 'strikers' (teams: advised, base, chasers, statues"),
+        (["--left", "chasers", "--right", "strikers"], "unknown team 'strikers' (teams: advised, base, chasers, dribblers, long_ball, pressing, short_pass, statues"),
         (["--left", "chasers", "--right", "chasers", "--set", "bal_decay=1"],
          "unknown parameter 'bal_decay' (did you mean 'ball_decay'?)"),
         (["--left", "chasers", "--right", "chasers", "--set", "half_time=x"],

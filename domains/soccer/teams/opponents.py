@@ -1,0 +1,60 @@
+"""Four opponent teams: the base team in four styles a coach can tell apart.
+
+Each is a :class:`~domains.soccer.teams.base_style.BaseStyle` (:data:`STYLES`),
+so they differ only where a coach's models look -- formation, passing style,
+defensive line and how they defend set plays (the movement models of study
+S3):
+
+=============  ========  =======================================  ============  ==================
+team           shape     on the ball                              line          their set plays
+=============  ========  =======================================  ============  ==================
+``short_pass``  4-4-2    passes of 3-18 m, 8 m preferred           deep (-6 m)    hold their homes
+``long_ball``   3-5-2    passes of 16-45 m, 32 m preferred         as base        chase the ball path
+``dribblers``   5-3-2    dribbles first (+2.5 to every dribble)    deep (-8 m)    fall back to goal
+``pressing``    4-3-3    three press the ball besides the fastest  high (+12 m)   mark the nearest
+=============  ========  =======================================  ============  ==================
+
+``python -m coach.opponents.profile`` measures how they differ.  A factory
+takes the same options as :func:`domains.soccer.teams.base.team`; any style
+value given overrides the team's own.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from domains.soccer.teams import base
+
+STYLES: dict[str, dict[str, Any]] = {
+    "short_pass": {"formation": "4-4-2", "pass_min": 3.0, "pass_max": 18.0, "pass_preferred": 8.0,
+                   "dribble_bias": -1.0, "pressing": 1, "defensive_line": -6.0,
+                   "set_play_defence": "hold"},
+    "long_ball": {"formation": "3-5-2", "pass_min": 16.0, "pass_max": 45.0, "pass_preferred": 32.0,
+                  "dribble_bias": -1.5, "pressing": 1, "defensive_line": 0.0,
+                  "set_play_defence": "chase"},
+    "dribblers": {"formation": "5-3-2", "pass_min": 4.0, "pass_max": 25.0, "pass_preferred": 12.0,
+                  "dribble_bias": 2.5, "pressing": 1, "defensive_line": -8.0,
+                  "set_play_defence": "fall_back"},
+    "pressing": {"formation": "4-3-3", "pass_min": 4.0, "pass_max": 30.0, "pass_preferred": 14.0,
+                 "dribble_bias": 0.0, "pressing": 3, "defensive_line": 12.0,
+                 "offside_margin": 0.5, "set_play_defence": "mark"},
+}
+
+
+def _styled(style: str):
+    def factory(side: str, name: str, protocol: str = "data", host: str | None = None,
+                **overrides: Any) -> list[dict[str, Any]]:
+        return base.team(side, name, protocol=protocol, host=host,
+                         **{**STYLES[style], **overrides})
+
+    factory.__name__ = style
+    factory.__doc__ = (f"Eleven base players in the ``{style}`` style "
+                       f"({STYLES[style]['formation']}, {STYLES[style]['set_play_defence']} "
+                       "at their set plays) for ``side`` named ``name``.")
+    return factory
+
+
+short_pass = _styled("short_pass")
+long_ball = _styled("long_ball")
+dribblers = _styled("dribblers")
+pressing = _styled("pressing")
