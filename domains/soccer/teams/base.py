@@ -18,7 +18,10 @@ from its sensations through :class:`~domains.soccer.player.world.WorldModel`:
 * **set plays**: kick-off, kick-ins, corners, goal and free kicks: the nearest
   player takes them (the goalie its goal kicks and catches), the rest take
   their homes; at the opponents' set plays everyone keeps 9.15 m from the ball
-  in the way ``set_play_defence`` says.
+  in the way ``set_play_defence`` says, and for ``set_play_follow`` cycles after
+  their kick (none by default) all but the one first to the ball keep moving that
+  way (hold: stand; chase: at the ball; fall_back: toward the own goal; mark: goal
+  side of the nearest attacker).
 
 Decisions are candidate :class:`~domains.soccer.teams.base_decide.Action`\\ s;
 :meth:`BasePlayer.advise` may replace the chosen one (the hook a team
@@ -51,6 +54,8 @@ from domains.soccer.teams.base_style import BaseStyle
 SET_PLAY_WAIT = 6
 #: cycles after its set-play kick in which the taker leaves the ball alone (free-kick fault)
 NO_SECOND_TOUCH = 12
+#: how near their own goal (m) players falling back at a set play stop
+FALL_BACK_STOP = 16.5
 
 
 class BasePlayer(PlayerAgent):
@@ -66,6 +71,8 @@ class BasePlayer(PlayerAgent):
         self.keep_off_until = -1
         self.ready_at = -1
         self.last_action: Action | None = None
+        self.in_their_set_play = False
+        self.follow_until = -1
 
     # ---- the hook for advice ----------------------------------------------------------------------
 
@@ -83,6 +90,7 @@ class BasePlayer(PlayerAgent):
         if mode.before_kick_off:
             self._kick_off_place(wm, cmds)
         elif mode.their_set_play:
+            self.in_their_set_play = True
             self._defend_set_play(wm, cmds)
         elif mode.our_set_play and not mode.stopped:
             self._take_set_play(wm, cmds)
@@ -93,7 +101,11 @@ class BasePlayer(PlayerAgent):
         elif wm.goalie:
             self._goalie(wm, cmds)
         else:
+            if self.in_their_set_play and mode.play_on:
+                self.follow_until = wm.step + self.style.set_play_follow
             self._play_on(wm, cmds)
+        if not mode.their_set_play:
+            self.in_their_set_play = False
         skills.view_for_ball(wm, cmds)
         skills.face_ball_or_scan(wm, cmds)
 
@@ -105,7 +117,8 @@ class BasePlayer(PlayerAgent):
         x, y = self.formation.home(wm.unum, bx, by)
         role = self.formation.role(wm.unum)
         if role.line == "defender":
-            x += self.style.defensive_line
+            # a deep line stops at the role's deepest x: never behind the own goal line
+            x = max(x + self.style.defensive_line, min(x, role.x_range[0]))
         elif role.line == "forward" or role.line == "midfielder":
             x = min(x, self._offside_line(wm) - self.style.offside_margin)
         return x, y
@@ -170,7 +183,7 @@ class BasePlayer(PlayerAgent):
         home = self._home(wm)
         how = self.style.set_play_defence
         if how == "fall_back":
-            return home[0] - 8.0, home[1]
+            return max(home[0] - 8.0, -HALF_LENGTH + 2.0), home[1]
         if how == "chase":
             # the nearest two stand on the ball's way to our goal
             if _rank_near(wm, b.x, b.y) < 2:
@@ -186,6 +199,25 @@ class BasePlayer(PlayerAgent):
                 if target is not None:
                     return target
         return home
+
+    def _follow_set_play(self, wm: WorldModel, cmds: Commands) -> None:
+        """Just after their set-play kick: the movement ``set_play_defence`` names, as the
+        set-play models of the coach (study S3) describe it."""
+        how, me, b = self.style.set_play_defence, wm.me, wm.ball
+        target: tuple[float, float] | None = None
+        if how == "chase":
+            target = (b.x, b.y)
+        elif how == "fall_back":
+            gx, d = -HALF_LENGTH, math.hypot(-HALF_LENGTH - me.x, me.y)
+            if d > FALL_BACK_STOP:
+                target = (gx + (me.x - gx) * FALL_BACK_STOP / d, me.y * FALL_BACK_STOP / d)
+        elif how == "mark":
+            target = _mark_target(wm, (me.x, me.y), within=30.0)
+        if target is None:  # hold, or nothing to do: stand, facing the ball
+            if wm.ball.seen_at >= 0:
+                skills.turn_to_point(wm, cmds, b.x, b.y)
+            return
+        self._go(wm, cmds, target)
 
     # ---- our set plays ------------------------------------------------------------------------------------
 
@@ -238,6 +270,10 @@ class BasePlayer(PlayerAgent):
     # ---- play on ------------------------------------------------------------------------------------------
 
     def _play_on(self, wm: WorldModel, cmds: Commands) -> None:
+        if wm.step < self.follow_until and not wm.kickable() and \
+                skills.teammate_reach(wm)[1] != wm.unum:
+            self._follow_set_play(wm, cmds)
+            return
         if wm.kickable() and wm.step >= self.keep_off_until:
             candidates = on_ball_candidates(wm, self.style)
         else:
@@ -307,9 +343,10 @@ def _rank_near(wm: WorldModel, x: float, y: float, exclude_goalie: bool = False)
     return n
 
 
-def _mark_target(wm: WorldModel, home: tuple[float, float]) -> tuple[float, float] | None:
-    """A spot goal-side of the opponent nearest to my home (within 15 m of it)."""
-    best, who = 15.0, None
+def _mark_target(wm: WorldModel, home: tuple[float, float], within: float = 15.0
+                 ) -> tuple[float, float] | None:
+    """A spot goal-side of the opponent nearest to my home (within ``within`` m of it)."""
+    best, who = within, None
     for o in wm.opponents(20):
         d = math.hypot(o.x - home[0], o.y - home[1])
         if d < best:

@@ -39,6 +39,10 @@ class BaseStyle(BaseModel):
     set_play_defence: SetPlayDefence = Field(
         "hold", description="at their set plays: hold (home, 9.15 m off), chase (toward the ball's "
         "path to goal), fall_back (toward own goal), mark (the nearest attacker)")
+    set_play_follow: int = Field(
+        0, ge=0, le=100, description="cycles after their set-play kick in which the players "
+        "(but the one first to the ball) keep defending the set_play_defence way: hold stands, "
+        "chase runs at the ball, fall_back toward own goal, mark shadows the nearest attacker")
     shoot_range: float = Field(26.0, ge=5.0, le=60.0, description="shoot from within this distance (m)")
     offside_margin: float = Field(1.0, ge=0.0, le=10.0,
                                   description="forwards stay this far on the own side of the offside line")

@@ -14,7 +14,9 @@ team           shape     on the ball                              line          
 ``pressing``    4-3-3    three press the ball besides the fastest  high (+12 m)   mark the nearest
 =============  ========  =======================================  ============  ==================
 
-``python -m coach.opponents.profile`` measures how they differ.  A factory
+At the opponents' set plays they keep to that movement for the first
+:data:`FOLLOW` cycles after the kick (``set_play_follow``), so a coach watching
+the set play sees it.  ``python -m coach.opponents.profile`` measures how they differ.  A factory
 takes the same options as :func:`domains.soccer.teams.base.team`; any style
 value given overrides the team's own.
 """
@@ -25,19 +27,22 @@ from typing import Any
 
 from domains.soccer.teams import base
 
+#: cycles after their set-play kick the players keep to their set-play defence (S3's window)
+FOLLOW = 15
+
 STYLES: dict[str, dict[str, Any]] = {
     "short_pass": {"formation": "4-4-2", "pass_min": 3.0, "pass_max": 18.0, "pass_preferred": 8.0,
                    "dribble_bias": -1.0, "pressing": 1, "defensive_line": -6.0,
-                   "set_play_defence": "hold"},
+                   "set_play_defence": "hold", "set_play_follow": FOLLOW},
     "long_ball": {"formation": "3-5-2", "pass_min": 16.0, "pass_max": 45.0, "pass_preferred": 32.0,
                   "dribble_bias": -1.5, "pressing": 1, "defensive_line": 0.0,
-                  "set_play_defence": "chase"},
+                  "set_play_defence": "chase", "set_play_follow": FOLLOW},
     "dribblers": {"formation": "5-3-2", "pass_min": 4.0, "pass_max": 25.0, "pass_preferred": 12.0,
                   "dribble_bias": 2.5, "pressing": 1, "defensive_line": -8.0,
-                  "set_play_defence": "fall_back"},
+                  "set_play_defence": "fall_back", "set_play_follow": FOLLOW},
     "pressing": {"formation": "4-3-3", "pass_min": 4.0, "pass_max": 30.0, "pass_preferred": 14.0,
                  "dribble_bias": 0.0, "pressing": 3, "defensive_line": 12.0,
-                 "offside_margin": 0.5, "set_play_defence": "mark"},
+                 "offside_margin": 0.5, "set_play_defence": "mark", "set_play_follow": FOLLOW},
 }
 
 
