@@ -5,20 +5,19 @@ so they differ only where a coach's models look -- formation, passing style,
 defensive line and how they defend set plays (the movement models of study
 S3):
 
-=============  ========  =======================================  ============  ==================
-team           shape     on the ball                              line          their set plays
-=============  ========  =======================================  ============  ==================
-``short_pass``  4-4-2    passes of 3-18 m, 8 m preferred           deep (-6 m)    hold their homes
-``long_ball``   3-5-2    passes of 16-45 m, 32 m preferred         as base        chase the ball path
-``dribblers``   5-3-2    dribbles first (+2.5 to every dribble)    deep (-8 m)    fall back to goal
-``pressing``    4-3-3    three press the ball besides the fastest  high (+12 m)   mark the nearest
-=============  ========  =======================================  ============  ==================
+* ``short_pass``: 4-4-2, passes of 3-18 m (8 m preferred), a deep line (-6 m);
+  at the other side's set plays it holds its place;
+* ``long_ball``: 3-5-2, passes of 16-45 m (32 m preferred); it chases the ball;
+* ``dribblers``: 5-3-2, dribbles first (+2.5 on every dribble's score), a deep
+  line (-8 m); it falls back toward its goal;
+* ``pressing``: 4-3-3, three press the ball besides the fastest, a high line
+  (+12 m); it marks the nearest attacker.
 
-At the opponents' set plays they keep to that movement for the first
+At the other side's set plays they keep to that movement for the first
 :data:`FOLLOW` cycles after the kick (``set_play_follow``), so a coach watching
-the set play sees it.  ``python -m coach.opponents.profile`` measures how they differ.  A factory
-takes the same options as :func:`domains.soccer.teams.base.team`; any style
-value given overrides the team's own.
+the set play sees it.  A factory takes the same options as
+:func:`domains.soccer.teams.base.team`; any style value given overrides the
+team's own.
 """
 
 from __future__ import annotations
