@@ -373,11 +373,11 @@
   }
 
   function draw() {
-    if (!game) return;
     layout();
     if (!pitchLayer) pitchLayer = drawPitch();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(pitchLayer, 0, 0);
+    if (!game) return;  // the empty pitch under the drop box
     ctx.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
     const k = frame, g = game;
     const players = [];
@@ -631,7 +631,7 @@
     if (file) loadFile(file);
   });
 
-  new ResizeObserver(() => { if (game) { draw(); drawMarks(); } }).observe($("pitch"));
+  new ResizeObserver(() => { draw(); drawMarks(); }).observe($("pitch"));
 
   window.viewer = { load, loadBytes, loadUrl, loadFile, seekFrame, seekCycle, step, play, pause, toggle, setSpeed,
     setOption, select, fieldToCanvas, colors: { ...COLORS } };

@@ -15,9 +15,11 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 from domains.soccer.rcg_reader import RcgShow, read_rcg
+from domains.soccer.viewer import PAGE_DIR
 from domains.soccer.viewer.server import ViewerServer
 from tests.domains.soccer.reference_messages import APPENDIX_A_SHOW
 from tests.domains.soccer.viewer.browser import until, wait_for
+from tests.domains.soccer.viewer.screenshot import take
 
 GOALIE = 0x8
 
@@ -36,12 +38,18 @@ return out;
 
 
 @pytest.fixture(scope="module")
-def page(browser, game_path):
+def server(game_path):
     server = ViewerServer(game_path).start()
+    yield server
+    server.stop()
+
+
+@pytest.fixture
+def page(browser, server):
+    """The served game freshly loaded (each test starts from frame 0 of the same game)."""
     browser.get(server.url)
     wait_for(browser, "window.viewerState.ready")
-    yield browser
-    server.stop()
+    return browser
 
 
 def state(driver) -> dict:
@@ -188,10 +196,13 @@ def reference_log() -> str:
             '(msg 30 1 "(result 202403251230 HELIOS_base_1-vs-opp_0)")\n(team 30 HELIOS_base opp 1 0)\n')
 
 
-def test_reference_server_show_line_through_the_file_picker(page, tmp_path):
+def test_reference_server_show_line_through_the_file_picker_from_disk(browser, tmp_path):
     path = tmp_path / "reference.rcg.gz"
     path.write_bytes(gzip.compress(reference_log().encode()))  # gzipped, as game_log_compression writes
     (show,) = read_rcg(path).shows
+    page = browser
+    page.get((PAGE_DIR / "index.html").as_uri())  # the page straight from disk, no server
+    assert page.execute_script("return window.viewerState.ready;") is False
     page.find_element(By.ID, "file-input").send_keys(str(path))
     wait_for(page, "window.viewerState.file === 'reference.rcg.gz' && window.viewerState.ready")
     s = state(page)
@@ -222,3 +233,14 @@ def test_a_dropped_file_is_opened_and_a_bad_one_named(page):
     page.execute_script(drop, "hello\n", "notes.txt")
     wait_for(page, "(window.viewerState.error || '').startsWith('notes.txt')")
     assert state(page)["error"] == "notes.txt:1: not a game log (no ULG header)"
+
+
+def test_the_screenshot_tool_saves_the_page_at_a_cycle(browser, game_path, tmp_path):
+    out = tmp_path / "shot.png"
+    s = take(browser, game_path, out, 528, select=("l", 9))
+    assert (s["cycle"], s["playMode"], s["selected"]) == (528, "goal_l", 8)
+    width, height = browser.execute_script("return [innerWidth, innerHeight];")
+    from PIL import Image
+
+    with Image.open(out) as image:
+        assert image.format == "PNG" and image.size == (width, height)
