@@ -244,3 +244,25 @@ def test_the_screenshot_tool_saves_the_page_at_a_cycle(browser, game_path, tmp_p
 
     with Image.open(out) as image:
         assert image.format == "PNG" and image.size == (width, height)
+
+
+def test_older_show_forms_and_team_graphics(page, tmp_path):
+    # v4: no (fp), no capacity, 11 counts; librcsc writes "(f" without the space
+    old = APPENDIX_A_SHOW.replace(" (fp 0 0)", "").replace(" 130600)", ")").replace(
+        " 30 0))", " 30))").replace(" (f l 11)", "(f l 11)")
+    graphic = r'(msg 0 1 "(team_graphic_l (0 0 \"8 8 1 1\" \"a c #ffffff\" \"aaaaaaaa\")")'
+    text = reference_log().replace("ULG6", "ULG4").replace(APPENDIX_A_SHOW, old)
+    text = text.replace("(playmode 30", graphic + "\n(playmode 30")
+    path = tmp_path / "old.rcg"
+    path.write_text(text)
+    (show,) = read_rcg(path).shows
+    assert page.execute_script("return viewer.load(arguments[0], 'old.rcg');", text) is True
+    s = state(page)
+    assert (s["version"], s["frames"], s["file"]) == (4, 1, "old.rcg")
+    for drawn, p in zip(s["players"], show.players, strict=True):
+        assert (drawn["x"], drawn["y"], drawn["body"], drawn["neck"]) == (p.x, p.y, p.body, p.neck)
+        assert drawn["capacity"] == p.capacity and drawn["viewWidth"] == p.view_width
+    assert s["players"][1]["capacity"] is None and s["players"][6]["capacity"] == 130550
+    # the tile is counted, not listed; the result is
+    assert [m["text"][:7] for m in s["messages"]] == ["(result"]
+    assert "1 team-graphic tiles hidden" in page.find_element(By.ID, "msg-count").text
