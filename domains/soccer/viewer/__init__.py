@@ -1,5 +1,6 @@
-"""The replay viewer: one static page (``index.html``, ``rcg.js``, ``viewer.js``, ``viewer.css``)
-that parses an rcg v4-v6 game log in the browser and plays it, and :mod:`.server`, which
+"""The replay viewer: one static page that parses an rcg v4-v6 game log in the browser and
+plays it (``index.html``; ``rcg.js`` reads the log, ``pitch.js`` draws a frame, ``viewer.js``
+plays it and runs the controls, ``viewer.css``), and :mod:`.server`, which
 serves the page and one game on a local port (``mpades soccer view GAME.rcg``)."""
 
 from pathlib import Path

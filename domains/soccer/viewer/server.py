@@ -17,8 +17,8 @@ from urllib.parse import quote, unquote, urlsplit
 from domains.soccer.rcg_reader import RcgError, check_header
 from domains.soccer.viewer import PAGE_DIR
 
-PAGE_FILES = {"index.html": "text/html", "rcg.js": "text/javascript", "viewer.js": "text/javascript",
-              "viewer.css": "text/css"}
+PAGE_FILES = {"index.html": "text/html", "rcg.js": "text/javascript", "pitch.js": "text/javascript",
+              "viewer.js": "text/javascript", "viewer.css": "text/css"}
 
 
 def check_game(path: str | Path) -> Path:

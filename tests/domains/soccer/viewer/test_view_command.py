@@ -33,7 +33,7 @@ def test_view_serves_the_page_and_the_game_until_stopped(game_path):
         root = f"http://127.0.0.1:{port}"
         status, page = get(url)
         assert status == 200 and b"<title>mpades replay</title>" in page
-        assert get(root + "/viewer.js")[0] == get(root + "/rcg.js")[0] == 200
+        assert {get(root + f"/{name}")[0] for name in ("rcg.js", "pitch.js", "viewer.js", "viewer.css")} == {200}
         assert get(root + game_url) == (200, game_path.read_bytes())
         for other in ("/game/other.rcg", "/../README.md", "/__init__.py", "/server.py"):
             assert get(root + other)[0] == 404, other
