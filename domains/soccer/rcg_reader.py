@@ -253,9 +253,8 @@ def read_lines(raw: bytes, where: str) -> RcgLog:
     return log
 
 
-def read_rcg(path: str | os.PathLike) -> RcgLog:
-    """Read a text game log (``ULG4``-``ULG6``, plain or gzipped) into an :class:`RcgLog`."""
-    p = Path(path)
+def _read_bytes(p: Path) -> bytes:
+    """The log's bytes, gunzipped if gzipped; a one-line :class:`RcgError` naming the file."""
     try:
         raw = p.read_bytes()
     except OSError as exc:
@@ -265,6 +264,13 @@ def read_rcg(path: str | os.PathLike) -> RcgLog:
             raw = gzip.decompress(raw)
         except (OSError, EOFError) as exc:
             raise RcgError(f"{p}: corrupt gzip data: {exc}") from None
+    return raw
+
+
+def read_rcg(path: str | os.PathLike) -> RcgLog:
+    """Read a text game log (``ULG4``-``ULG6``, plain or gzipped) into an :class:`RcgLog`."""
+    p = Path(path)
+    raw = _read_bytes(p)
     return read_lines(raw, str(p))
 
 
@@ -398,15 +404,7 @@ def read_rcg_tracks(path: str | os.PathLike) -> RcgTracks:
     malformed log's :class:`RcgError` names the file and line just as it would there.
     """
     p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except OSError as exc:
-        raise RcgError(f"{p}: cannot read: {exc.strerror}") from None
-    if raw[:2] == b"\x1f\x8b":
-        try:
-            raw = gzip.decompress(raw)
-        except (OSError, EOFError) as exc:
-            raise RcgError(f"{p}: corrupt gzip data: {exc}") from None
+    raw = _read_bytes(p)
     check_header(raw, str(p))
     try:
         show, times, ball, pos, others = _scan_shows(raw)
