@@ -21,6 +21,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", help="output directory (default runs/<config name>)")
     p.add_argument("--trace", action="store_true", default=None, help="write trace.jsonl")
     p.add_argument("--end-time", type=int, help="end time in ticks (overrides the config)")
+    p.add_argument("--realtime", type=float, metavar="FACTOR",
+                   help="pace simulated time to the wall clock times FACTOR (overrides the "
+                        "config; 0: as fast as possible)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--debug", action="store_true",
                    help="on a failure, print the full traceback (kernel frames too)")
@@ -100,6 +103,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             overrides["end_time"] = args.end_time
         if args.trace:
             overrides["trace"] = True
+        if args.realtime is not None:
+            overrides["realtime"] = args.realtime
         if overrides:
             config = parse_config({**config.model_dump(exclude_unset=True), **overrides},
                                   args.config)

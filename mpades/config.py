@@ -6,6 +6,7 @@ Example::
     end_time = 10000          # ticks
     seed = 7                  # the root seed; every stream is spawned from it
     trace = true              # write trace.jsonl
+    realtime = 1.0            # pace to the wall clock (omit or 0: as fast as possible)
 
     [world]                   # the domain's parameters (its Params model)
     period = 10
@@ -40,7 +41,14 @@ import tomllib
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_serializer,
+    model_validator,
+)
 
 from mpades.hosts.protocol import nests_deeper
 from mpades.plugins import PluginError, load_domain, load_object
@@ -169,10 +177,23 @@ class RunConfig(BaseModel):
     end_time: int = Field(ge=0, le=MAX_TICKS)
     seed: int = Field(0, ge=0, lt=2**128)
     trace: bool = False
+    realtime: float | None = Field(
+        None, ge=0, le=1e6, allow_inf_nan=False,
+        description="simulated time never runs ahead of the wall clock times this factor "
+                    "(1.0: one simulated second per wall second); unset or 0: unpaced")
     world: dict[str, Any] = Field(default_factory=dict)
     think: ThinkSpec = Field(default_factory=ThinkSpec)
     hosts: HostsSpec = Field(default_factory=HostsSpec)
     agents: list[AgentSpec] = Field(default_factory=list)
+
+    @model_serializer(mode="wrap")
+    def _omit_unpaced(self, handler: Any) -> dict[str, Any]:
+        # An unpaced config dumps as it did before pacing existed: the same trace
+        # headers and the same experiment run keys.
+        data = handler(self)
+        if not self.realtime:
+            data.pop("realtime", None)
+        return data
 
     @model_validator(mode="after")
     def _unique_names(self) -> RunConfig:

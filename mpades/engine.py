@@ -76,7 +76,11 @@ class Engine:
 
     ``recorder`` (optional) receives every canonical event line; without it
     the run keeps no record of its events and memory stays flat however long
-    it runs.  The engine also serves as the world's :class:`WorldContext`.
+    it runs.  ``realtime`` (optional, a factor > 0) paces the run: simulated
+    time never runs ahead of the wall clock times that factor (1.0: one
+    simulated second per wall second); ``None`` or 0 runs as fast as it can.
+    Pacing changes no event: the digest is the same.  The engine also serves
+    as the world's :class:`WorldContext`.
     """
 
     def __init__(
@@ -88,8 +92,11 @@ class Engine:
         seed: int = 0,
         recorder: Recorder | None = None,
         host_options: HostOptions | None = None,
+        realtime: float | None = None,
     ) -> None:
         validate_latencies(world)
+        if realtime is not None and not (0 <= realtime < float("inf")):
+            raise ValueError(f"realtime must be a finite factor >= 0, got {realtime!r}")
         names = [a.name for a in agents]
         dupes = sorted({n for n in names if names.count(n) > 1})
         if dupes:
@@ -130,6 +137,9 @@ class Engine:
         self._host_options = host_options or HostOptions()
         self._hosts: list[Host] = []
         self._sense_latency = world.sense_latency
+        # Real-time pacing: wall seconds per tick from the event loop's start (None: unpaced).
+        self._wall_per_tick = world.tick_seconds / realtime if realtime else None
+        self._wall_start = 0.0
         self._cycles = cycles = AgentCycles(self, self._queue)
         # The handler of each event kind, by rank (apply batches are not events: see _process).
         self._handlers = (None, self._do_act, self._do_world, self._do_sense,
@@ -253,15 +263,26 @@ class Engine:
             self._cycles.apply(t, batch)
             return
         self._processing = (t, rank)
-        if t != self.now:
+        if t != self.now:  # once per tick, not per batch
+            if self._wall_per_tick is not None:
+                self._wait_for_wall_clock(t)
             self.now = t
             self.world.advance(t)
         self._handlers[rank](t, batch)
+
+    def _wait_for_wall_clock(self, t: int) -> None:
+        """Real-time pacing: sleep until the wall clock reaches tick ``t`` (the run's
+        start plus ``t`` ticks over the factor).  A run that falls behind is not
+        made to catch up by skipping: it runs unpaced until it is on time again."""
+        delay = self._wall_start + t * self._wall_per_tick - time.perf_counter()
+        if delay > 0:
+            time.sleep(delay)
 
     def _run(self) -> RunStats:
         if not self._set_up:
             self.setup()
         wall0 = time.perf_counter()  # the event loop only: host start-up is not the run
+        self._wall_start = wall0
         world = self.world
         queue = self._queue
         peek, pop, process = queue.peek, queue.pop, self._process

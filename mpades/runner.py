@@ -259,7 +259,8 @@ def run(
                           startup_timeout_s=h.startup_timeout_s, ray_address=h.ray_address)
     try:
         engine = Engine(prepared.world, prepared.agents, end_time=config.end_time,
-                        seed=config.seed, recorder=recorder, host_options=options)
+                        seed=config.seed, recorder=recorder, host_options=options,
+                        realtime=config.realtime)
     except ValueError as exc:  # a world declaring impossible latencies
         raise ConfigError(f"config error: {source}: domain {config.domain!r}: {exc}") from None
     try:
