@@ -47,7 +47,7 @@ def own_cpu_ns(pid: int) -> int | None:
         return None
 
 
-def _stat(pid: int) -> tuple[int, int, int] | None:
+def proc_stat(pid: int) -> tuple[int, int, int] | None:
     """``(ppid, start time, reaped children's CPU ns)`` from ``/proc/PID/stat``, or None."""
     try:
         with open(f"{PROC}/{pid}/stat", "rb") as f:
@@ -84,7 +84,7 @@ class ProcessTable:
         live = {int(name) for name in os.listdir(PROC) if name.isdigit()}
         parent = {p: q for p, q in self._parent.items() if p in live}
         for pid in live - parent.keys():
-            st = _stat(pid)
+            st = proc_stat(pid)
             if st is not None:
                 parent[pid] = st[0]
         self._parent = parent
@@ -120,7 +120,7 @@ class ProcessCpu:
     def __init__(self, pid: int, *, children: bool = True,
                  table: ProcessTable | None = None) -> None:
         self.table = table or shared_table()
-        st = _stat(pid)
+        st = proc_stat(pid)
         if st is None or own_cpu_ns(pid) is None:
             raise CpuUnavailable(f"no process {pid}")
         self.pid = pid
@@ -130,7 +130,7 @@ class ProcessCpu:
 
     def alive(self) -> bool:
         """Whether the process is still there (the same process, not a reused pid)."""
-        st = _stat(self.pid)
+        st = proc_stat(self.pid)
         return st is not None and st[1] == self._start
 
     def read_ns(self) -> int:
@@ -142,7 +142,7 @@ class ProcessCpu:
         self.table.refresh()
         total = 0
         for pid in [self.pid, *self.table.descendants(self.pid)]:
-            st = _stat(pid)
+            st = proc_stat(pid)
             if st is None or (pid == self.pid and st[1] != self._start):
                 continue
             total += st[2] + (own_cpu_ns(pid) or 0)
