@@ -3,10 +3,11 @@
 The methods of :class:`Collisions` are those of
 :class:`~domains.soccer.server.physics.Physics` that resolve overlaps, after
 motion (``inc_movable_objects``), after a player's move before kick-off, a
-goalie's catch, and when the referee places players.  Detection and the
-new positions are computed for all pairs at once (positions as complex
-numbers); the referee hears ``ball_touched`` for each player touching the
-ball, in player order.
+goalie's catch, and when the referee places players.  The rounds run
+compiled (:func:`~domains.soccer.server.collide_kernel.collide_rounds`: in
+set plays there are tens of rounds a step) until one needs a random draw,
+the rest in Python; the referee hears ``ball_touched`` for each player
+touching the ball, in player order.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from domains.soccer.server.angles import normalize
+from domains.soccer.server.collide_kernel import collide_rounds
 from domains.soccer.server.field import EPS, PlayMode
 from domains.soccer.server.state import (
     BALL,
@@ -40,9 +42,9 @@ class Collisions:
 
     state: GameState
     hooks: TouchHooks
-    #: from this many overlapping player pairs on, a round is resolved vectorised
-    #: (measured: about 40 us a round against 2 us a pair in the loop)
-    batch_pairs: int = 16
+    #: rounds run compiled (:mod:`~domains.soccer.server.collide_kernel`); False: all in
+    #: Python (the tests compare the two bit for bit)
+    compiled: bool = True
     _size: np.ndarray
     _limits_key: bytes
     _limits: np.ndarray
@@ -68,27 +70,56 @@ class Collisions:
         self._collide()
 
     def _collide(self) -> None:
-        # Detection is one numpy comparison over all 23 x 23 pairs (squared distances, as the
-        # server's distance2 < (size + size)^2); the pairs that overlap are resolved in plain
-        # Python in the server's order: ball-player pairs by player, then player pairs (i < j),
-        # each pair's proposals added to both objects, whose new position is their mean.
+        # The rounds run compiled (collide_kernel) up to a round that needs a random draw;
+        # that round and the rest run here in Python, pair by pair in the server's order.
         s = self.state
-        zpos = self._z(s.pos)
         limit2 = self._collision_limits()
         if s.ball_catcher >= 0:
             limit2 = limit2.copy()
             limit2[s.ball_catcher, BALL] = -1.0
-        size: list[float] = []
-        collided = [False] * 23
-        pushed: list[int] = []  # players that collided with players (flags set once, at the end)
         play_on = s.play_mode == PlayMode.play_on
+        collided = np.zeros(23, dtype=bool)
+        pushed = np.zeros(23, dtype=bool)
+        rounds = 0
+        if self.compiled:
+            xy = s.pos.copy()
+            start = np.empty((10, 23, 2))
+            touch = np.zeros((10, 23), dtype=bool)
+            done = collide_rounds(xy, limit2, self._size, play_on, start, touch, collided, pushed)
+            rounds = done if done >= 0 else -done - 1
+            if rounds:
+                # the referee hears each touch as the server tells it: in player order, while
+                # the positions are those the round started from
+                for r in np.flatnonzero(touch[:rounds].any(axis=1)).tolist():
+                    s.pos[:] = start[r]
+                    for i in np.flatnonzero(touch[r]).tolist():
+                        s.flags[i] |= BALL_TO_PLAYER | BALL_COLLIDE
+                        self.hooks.ball_touched(i)
+                s.pos[:] = xy
+            if done >= 0:
+                rounds = 10
+        if rounds < 10:
+            self._python_rounds(limit2, play_on, 10 - rounds, collided, pushed)
+        if collided.any():
+            s.vel[collided] *= -0.1
+            s.flags[:N_PLAYERS][pushed[:N_PLAYERS]] |= PLAYER_COLLIDE
+
+    def _python_rounds(self, limit2: np.ndarray, play_on: bool, rounds: int,
+                       collided: np.ndarray, pushed: np.ndarray) -> None:
+        """Up to ``rounds`` collision rounds in Python (the same as the compiled ones, with the
+        random separation of coinciding objects); marks ``collided`` and ``pushed``."""
+        # Detection is one numpy comparison over all 23 x 23 pairs (squared distances, as the
+        # server's distance2 < (size + size)^2); the pairs that overlap are resolved in the
+        # server's order: ball-player pairs by player, then player pairs (i < j), each pair's
+        # proposals added to both objects, whose new position is their mean.
+        zpos = self._z(self.state.pos)
+        size = self._size.tolist()
         column = zpos[:, None]
-        for _ in range(10):
+        for _ in range(rounds):
             gap = column - zpos
             first, second = np.nonzero(gap.real * gap.real + gap.imag * gap.imag < limit2)
             if not first.size:
                 break
-            size = size or self._size.tolist()
             pos = zpos.tolist()
             total = [0j] * 23
             count = [0] * 23
@@ -98,96 +129,18 @@ class Collisions:
                     self._touch_ball(pos, size, i, play_on, total, count)
                 else:
                     between.append((i, j))
-            if len(between) >= self.batch_pairs:
-                total, count = self._push_apart_batch(zpos.copy(), first, second, total, count)
-            elif between:
-                self._push_apart(pos, size, between, total, count)
             for a, b in between:
-                pushed.append(a)
-                pushed.append(b)
+                apos, bpos = self._separate(pos, size, a, b)
+                total[a] += apos
+                total[b] += bpos
+                count[a] += 1
+                count[b] += 1
+                pushed[a] = pushed[b] = True
             for k, n in enumerate(count):
                 if n:
                     pos[k] = total[k] / n
                     collided[k] = True
             zpos[:] = pos
-        if size:
-            s.vel[collided] *= -0.1
-            if pushed:
-                s.flags[pushed] |= PLAYER_COLLIDE
-
-    def _push_apart(self, pos: list[complex], size: list[float], between: list[tuple[int, int]],
-                    total: list[complex], count: list[int]) -> None:
-        """The player pairs' proposals added to ``total``: :meth:`_separate` inlined (the hot loop)."""
-        sqrt = math.sqrt
-        for a, b in between:
-            pa, pb = pos[a], pos[b]
-            mid = (pa + pb) / 2.0
-            ma, mb = pa - mid, pb - mid
-            sum_size = size[a] + size[b]
-            half = sum_size / 2.0 + EPS
-            ra = sqrt(ma.real * ma.real + ma.imag * ma.imag)
-            rb = sqrt(mb.real * mb.real + mb.imag * mb.imag)
-            if pa == pb or (ra < EPS and rb < EPS):
-                apos, bpos = self._separate(pos, size, a, b)
-            else:
-                ma *= half / (ra if ra > EPS else EPS)
-                mb *= half / (rb if rb > EPS else EPS)
-                apos, bpos = mid + ma, mid + mb
-                gap = apos - bpos
-                limit = sum_size * sum_size
-                if gap.real * gap.real + gap.imag * gap.imag < limit:  # rarely: rounding
-                    for _ in range(10):
-                        ma *= 1.0001
-                        mb *= 1.0001
-                        apos, bpos = mid + ma, mid + mb
-                        gap = apos - bpos
-                        if gap.real * gap.real + gap.imag * gap.imag >= limit:
-                            break
-            total[a] += apos
-            total[b] += bpos
-            count[a] += 1
-            count[b] += 1
-
-    def _push_apart_batch(self, z: np.ndarray, first: np.ndarray, second: np.ndarray,
-                          total: list[complex], count: list[int]) -> tuple[list[complex], list[int]]:
-        """The player pairs of a crowd at once: :meth:`_separate` vectorised over the pairs.
-
-        Bit for bit the loop's result: the same operations per pair, draws in pair
-        order, and each object's proposals added in pair order (``np.add.at``).
-        """
-        pairs = second != BALL
-        a, b = first[pairs], second[pairs]
-        size = self._size
-        pa, pb = z[a], z[b]
-        mid = (pa + pb) / 2.0
-        ma, mb = pa - mid, pb - mid
-        sum_size = size[a] + size[b]
-        half = sum_size / 2.0 + EPS
-        ra = np.sqrt(ma.real * ma.real + ma.imag * ma.imag)
-        rb = np.sqrt(mb.real * mb.real + mb.imag * mb.imag)
-        ma *= half / np.maximum(ra, EPS)
-        mb *= half / np.maximum(rb, EPS)
-        for k in np.flatnonzero((pa == pb) | ((ra < EPS) & (rb < EPS))).tolist():
-            ang = self._uniform(-math.pi, math.pi)
-            ma[k] = float(half[k]) * cmath.exp(1j * ang)
-            mb[k] = float(half[k]) * cmath.exp(1j * normalize(ang + math.pi))
-        apos, bpos = mid + ma, mid + mb
-        limit = sum_size * sum_size
-        for _ in range(10):
-            gap = apos - bpos
-            short = gap.real * gap.real + gap.imag * gap.imag < limit
-            if not short.any():
-                break
-            ma = np.where(short, ma * 1.0001, ma)
-            mb = np.where(short, mb * 1.0001, mb)
-            apos, bpos = mid + ma, mid + mb
-        who = np.empty(2 * a.size, dtype=np.int64)
-        who[0::2], who[1::2] = a, b
-        where = np.empty(2 * a.size, dtype=np.complex128)
-        where[0::2], where[1::2] = apos, bpos
-        sums = np.array(total, dtype=np.complex128)
-        np.add.at(sums, who, where)
-        return sums.tolist(), (np.bincount(who, minlength=23) + count).tolist()
 
     def _touch_ball(self, pos: list[complex], size: list[float], i: int, play_on: bool,
                     total: list[complex], count: list[int]) -> None:
