@@ -70,45 +70,56 @@ def _separate(ax: float, ay: float, bx: float, by: float, sum_size: float
 
 
 @njit(cache=True)
-def collide_rounds(xy: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on: bool,
-                   start: np.ndarray, touch: np.ndarray, collided: np.ndarray,
-                   pushed: np.ndarray) -> int:
-    """Up to 10 collision rounds on ``xy`` (23, 2), in place.
+def collide_rounds(pos: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on: bool,
+                   catcher: int, xy: np.ndarray, start: np.ndarray, touches: np.ndarray,
+                   marks: np.ndarray) -> tuple[int, int]:
+    """Up to 10 collision rounds from ``pos`` (23, 2), the result in ``xy``.
 
     ``limit2[i, j]`` is the squared touching distance of players ``i < j``
-    (column 22: player ``i`` and the ball), -1 where there is no pair.  Fills
-    ``start[r]`` with the positions round ``r`` started from, ``touch[r, i]``
-    for the players touching the ball in round ``r``, ``collided`` for every
-    object that moved, ``pushed`` for players that collided with players.
-    Returns the number of rounds done, or ``-(rounds done) - 1`` when the
-    next round needs a random draw (it is left undone).
+    (column 22: player ``i`` and the ball), -1 where there is no pair; the
+    ball catcher (-1: none) does not collide with the ball.  Fills
+    ``start[r]`` with the positions round ``r`` started from, ``touches[k]``
+    with (round, player) of each ball touch in order, ``marks[0]`` for every
+    object that moved and ``marks[1]`` for players that collided with players.
+    Returns (rounds done, touches); rounds done is ``-(rounds done) - 1``
+    when the next round needs a random draw (it is left undone).
     """
+    xy[:, :] = pos
+    marks[:, :] = False
+    collided = marks[0]
+    pushed = marks[1]
     tx = np.zeros(N)
     ty = np.zeros(N)
     count = np.zeros(N, dtype=np.int64)
     pa = np.empty(N * N, dtype=np.int64)
     pb = np.empty(N * N, dtype=np.int64)
     balls = np.empty(N, dtype=np.int64)
+    n_touches = 0
     for r in range(10):
         n_pairs = 0
         n_balls = 0
         for i in range(N - 1):
             xi, yi = xy[i, 0], xy[i, 1]
+            moved_i = r == 0 or count[i] > 0
             for j in range(i + 1, N):
+                # after the first round, only pairs with an object that moved can overlap
+                # (the others were apart in the last round and still are)
+                if not (moved_i or count[j] > 0):
+                    continue
                 gx, gy = xi - xy[j, 0], yi - xy[j, 1]
                 if gx * gx + gy * gy < limit2[i, j]:
-                    if j == BALL:
-                        balls[n_balls] = i
-                        n_balls += 1
-                    else:
+                    if j != BALL:
                         pa[n_pairs] = i
                         pb[n_pairs] = j
                         n_pairs += 1
+                    elif i != catcher:
+                        balls[n_balls] = i
+                        n_balls += 1
         if n_pairs == 0 and n_balls == 0:
-            return r
+            return r, n_touches
         tx[:] = 0.0
         ty[:] = 0.0
-        count[:] = 0
+        count[:] = 0  # from here: this round's proposals per object
         bx, by = xy[BALL, 0], xy[BALL, 1]
         for k in range(n_balls):
             i = balls[k]
@@ -116,11 +127,11 @@ def collide_rounds(xy: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on
             if play_on:
                 ok, nbx, nby, npx, npy = _separate(bx, by, px, py, size[BALL] + size[i])
                 if not ok:
-                    return -r - 1
+                    return -r - 1, n_touches
             else:  # the ball stays; the player is pushed off it
                 dx, dy = px - bx, py - by
                 if dx == 0.0 and dy == 0.0:
-                    return -r - 1
+                    return -r - 1, n_touches
                 length = np.sqrt(dx * dx + dy * dy)
                 fx, fy = _times(dx, dy, (size[BALL] + size[i] + EPS) / max(length, EPS))
                 nbx, nby, npx, npy = bx, by, bx + fx, by + fy
@@ -135,7 +146,7 @@ def collide_rounds(xy: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on
             ok, nax, nay, nbx, nby = _separate(xy[a, 0], xy[a, 1], xy[b, 0], xy[b, 1],
                                                size[a] + size[b])
             if not ok:
-                return -r - 1
+                return -r - 1, n_touches
             tx[a] += nax
             ty[a] += nay
             tx[b] += nbx
@@ -145,7 +156,9 @@ def collide_rounds(xy: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on
         # the round is complete: record it and move
         start[r, :, :] = xy
         for k in range(n_balls):
-            touch[r, balls[k]] = True
+            touches[n_touches, 0] = r
+            touches[n_touches, 1] = balls[k]
+            n_touches += 1
         for k in range(n_pairs):
             pushed[pa[k]] = True
             pushed[pb[k]] = True
@@ -153,4 +166,15 @@ def collide_rounds(xy: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on
             if count[k]:
                 xy[k, 0], xy[k, 1] = _divide(tx[k], ty[k], float(count[k]))
                 collided[k] = True
-    return 10
+    return 10, n_touches
+
+
+def buffers() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The output arrays :func:`collide_rounds` fills: xy, start, touches, marks."""
+    return (np.empty((N, 2)), np.empty((10, N, 2)), np.empty((10 * N, 2), dtype=np.int64),
+            np.zeros((2, N), dtype=np.bool_))
+
+
+def warm_up() -> None:
+    """Load (or compile) the kernel now, not at the game's first collision (about 0.3 s)."""
+    collide_rounds(np.zeros((N, 2)), np.full((N, N), -1.0), np.zeros(N), True, -1, *buffers())

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from domains.soccer.server import collide_kernel
 from domains.soccer.server.angles import normalize
 from domains.soccer.server.collide_kernel import collide_rounds
 from domains.soccer.server.field import EPS, PlayMode
@@ -27,11 +28,14 @@ from domains.soccer.server.state import (
     BALL_TO_PLAYER,
     N_PLAYERS,
     PLAYER_COLLIDE,
+    T_SIZE,
     GameState,
 )
 
 if TYPE_CHECKING:
     from domains.soccer.server.physics import TouchHooks
+
+collide_kernel.warm_up()
 
 #: the strict upper triangle of the player pairs (i < j), the server's collision loop order
 _UPPER = np.triu(np.ones((N_PLAYERS, N_PLAYERS), dtype=bool), 1)
@@ -46,12 +50,12 @@ class Collisions:
     #: Python (the tests compare the two bit for bit)
     compiled: bool = True
     _size: np.ndarray
+    _buffers: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]  # collide_rounds' outputs
     _limits_key: bytes
     _limits: np.ndarray
 
     if TYPE_CHECKING:  # provided by Physics and CommandEffects
 
-        def _refresh_constants(self) -> None: ...
         def _z(self, arr: np.ndarray) -> np.ndarray: ...
         def _uniform(self, lo: float, hi: float) -> float: ...
 
@@ -66,7 +70,7 @@ class Collisions:
         is pushed off the ball.  Every object that collided ends with
         ``vel *= -0.1``.
         """
-        self._refresh_constants()
+        self._size[:N_PLAYERS] = self.state.ptype[:, T_SIZE]  # types change at substitutions
         self._collide()
 
     def _collide(self) -> None:
@@ -74,35 +78,31 @@ class Collisions:
         # that round and the rest run here in Python, pair by pair in the server's order.
         s = self.state
         limit2 = self._collision_limits()
-        if s.ball_catcher >= 0:
-            limit2 = limit2.copy()
-            limit2[s.ball_catcher, BALL] = -1.0
         play_on = s.play_mode == PlayMode.play_on
-        collided = np.zeros(23, dtype=bool)
-        pushed = np.zeros(23, dtype=bool)
-        rounds = 0
-        if self.compiled:
-            xy = s.pos.copy()
-            start = np.empty((10, 23, 2))
-            touch = np.zeros((10, 23), dtype=bool)
-            done = collide_rounds(xy, limit2, self._size, play_on, start, touch, collided, pushed)
-            rounds = done if done >= 0 else -done - 1
-            if rounds:
-                # the referee hears each touch as the server tells it: in player order, while
-                # the positions are those the round started from
-                for r in np.flatnonzero(touch[:rounds].any(axis=1)).tolist():
+        if not self.compiled:
+            marks = np.zeros((2, 23), dtype=bool)
+            self._python_rounds(limit2, play_on, 10, marks[0], marks[1])
+        else:
+            xy, start, touches, marks = self._buffers
+            done, n_touches = collide_rounds(s.pos, limit2, self._size, play_on, s.ball_catcher,
+                                             xy, start, touches, marks)
+            if done == 0:
+                return
+            # the referee hears each touch as the server tells it: in player order, while
+            # the positions are those the round started from
+            last = -1
+            for r, i in touches[:n_touches].tolist():
+                if r != last:
                     s.pos[:] = start[r]
-                    for i in np.flatnonzero(touch[r]).tolist():
-                        s.flags[i] |= BALL_TO_PLAYER | BALL_COLLIDE
-                        self.hooks.ball_touched(i)
-                s.pos[:] = xy
-            if done >= 0:
-                rounds = 10
-        if rounds < 10:
-            self._python_rounds(limit2, play_on, 10 - rounds, collided, pushed)
-        if collided.any():
-            s.vel[collided] *= -0.1
-            s.flags[:N_PLAYERS][pushed[:N_PLAYERS]] |= PLAYER_COLLIDE
+                    last = r
+                s.flags[i] |= BALL_TO_PLAYER | BALL_COLLIDE
+                self.hooks.ball_touched(i)
+            s.pos[:] = xy
+            if done < 0:
+                self._python_rounds(limit2, play_on, 10 + done + 1, marks[0], marks[1])
+        collided, pushed = marks
+        s.vel[collided] *= -0.1
+        s.flags[pushed[:N_PLAYERS]] |= PLAYER_COLLIDE
 
     def _python_rounds(self, limit2: np.ndarray, play_on: bool, rounds: int,
                        collided: np.ndarray, pushed: np.ndarray) -> None:
@@ -112,7 +112,11 @@ class Collisions:
         # server's distance2 < (size + size)^2); the pairs that overlap are resolved in the
         # server's order: ball-player pairs by player, then player pairs (i < j), each pair's
         # proposals added to both objects, whose new position is their mean.
-        zpos = self._z(self.state.pos)
+        s = self.state
+        if s.ball_catcher >= 0:
+            limit2 = limit2.copy()
+            limit2[s.ball_catcher, BALL] = -1.0
+        zpos = self._z(s.pos)
         size = self._size.tolist()
         column = zpos[:, None]
         for _ in range(rounds):

@@ -36,6 +36,7 @@ from typing import Protocol
 import numpy as np
 
 from domains.soccer.params import ServerParams
+from domains.soccer.server import collide_kernel
 from domains.soccer.server.angles import normalize
 from domains.soccer.server.collisions import Collisions
 from domains.soccer.server.commands_effects import CommandEffects
@@ -166,6 +167,7 @@ class Physics(CommandEffects, Collisions):
         self._views: dict[int, np.ndarray] = {}
         self._limits_key = b""
         self._limits = np.empty(0)
+        self._buffers = collide_kernel.buffers()
         # each leg's dash direction rate and unit vector (relative to the body), set by dash_leg
         self._leg_rate = np.zeros((N_PLAYERS, 2))
         self._leg_unit = np.ones((N_PLAYERS, 2), dtype=np.complex128)
