@@ -18,7 +18,9 @@ if TYPE_CHECKING:
 PENDING_POLICIES = ("queue", "latest")
 
 
-HOST_KINDS = ("inprocess", "subprocess", "ray")
+#: ``external``: agents reached by a host the program running the engine provides
+#: (``Engine(hosts={"external": host})``), e.g. a network server's remote clients
+HOST_KINDS = ("inprocess", "subprocess", "ray", "external")
 
 
 @dataclass

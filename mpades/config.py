@@ -122,7 +122,7 @@ class ThinkSpec(BaseModel):
         return self
 
 
-HostKind = Literal["inprocess", "subprocess", "ray"]
+HostKind = Literal["inprocess", "subprocess", "ray", "external"]
 
 
 class HostsSpec(BaseModel):

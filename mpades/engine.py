@@ -22,7 +22,7 @@ collector busy.
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -79,8 +79,11 @@ class Engine:
     it runs.  ``realtime`` (optional, a factor > 0) paces the run: simulated
     time never runs ahead of the wall clock times that factor (1.0: one
     simulated second per wall second); ``None`` or 0 runs as fast as it can.
-    Pacing changes no event: the digest is the same.  The engine also serves
-    as the world's :class:`WorldContext`.
+    Pacing changes no event: the digest is the same.  ``hosts`` gives hosts
+    the kernel cannot start itself, by kind: ``{"external": host}`` for agents
+    with ``host = "external"`` (a program embedding a run, such as a network
+    server, reaches them its own way).  The engine also serves as the world's
+    :class:`WorldContext`.
     """
 
     def __init__(
@@ -93,10 +96,12 @@ class Engine:
         recorder: Recorder | None = None,
         host_options: HostOptions | None = None,
         realtime: float | None = None,
+        hosts: Mapping[str, Host] | None = None,
     ) -> None:
         validate_latencies(world)
         if realtime is not None and not (0 <= realtime < float("inf")):
             raise ValueError(f"realtime must be a finite factor >= 0, got {realtime!r}")
+        given = dict(hosts or {})
         names = [a.name for a in agents]
         dupes = sorted({n for n in names if names.count(n) > 1})
         if dupes:
@@ -108,6 +113,9 @@ class Engine:
                 raise ValueError(f"agent {a.name!r}: host must be one of {HOST_KINDS}")
             if a.host == "inprocess" and a.agent is None:
                 raise ValueError(f"agent {a.name!r}: an in-process agent needs an agent object")
+            if a.host == "external" and "external" not in given:
+                raise ValueError(f"agent {a.name!r}: host 'external' needs a host given by the "
+                                 "program running the engine (Engine(hosts={'external': ...}))")
             if a.host != "inprocess" and not (a.agent_class or a.command):
                 raise ValueError(f"agent {a.name!r}: a {a.host} agent needs agent_class or command")
         self.world = world
@@ -136,6 +144,7 @@ class Engine:
         self._finished = False
         self._host_options = host_options or HostOptions()
         self._hosts: list[Host] = []
+        self._given_hosts = given
         self._sense_latency = world.sense_latency
         # Real-time pacing: wall seconds per tick from the event loop's start (None: unpaced).
         self._wall_per_tick = world.tick_seconds / realtime if realtime else None
@@ -198,11 +207,11 @@ class Engine:
     def setup(self) -> None:
         """Start remote hosts, set up agents (in config order), then the world."""
         tick = self.world.tick_seconds
-        for kind in ("subprocess", "ray"):
+        for kind in ("subprocess", "ray", "external"):
             remote = [st for st in self._states if st.host_kind == kind]
             if not remote:
                 continue
-            host = make_host(kind, self._host_options)
+            host = self._given_hosts.get(kind) or make_host(kind, self._host_options)
             self._hosts.append(host)
             for st in remote:
                 st.host = host

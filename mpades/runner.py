@@ -15,6 +15,7 @@ import os
 import shutil
 import signal
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -30,7 +31,7 @@ from mpades.config import (
     resolve_world,
 )
 from mpades.engine import AgentEntry, Engine
-from mpades.hosts import HostOptions
+from mpades.hosts import Host, HostOptions
 from mpades.think import DeclaredClock, MeasuredClock, ReplayClock, ThinkClock
 from mpades.trace import TRACE_FILE, TraceError, TraceWriter, read_think_records, resolve_trace_path
 from mpades.tracebacks import short_traceback, user_frame
@@ -236,6 +237,8 @@ def run(
     *,
     source: str = "<config>",
     digest: bool = True,
+    hosts: dict[str, Host] | None = None,
+    prepare: Callable[[WorldModel], None] | None = None,
 ) -> dict[str, Any]:
     """Run ``config``; return the summary and write it (and the trace) to ``out_dir``.
 
@@ -245,6 +248,10 @@ def run(
     ends.  If the world or the engine raises mid-run (or the run is
     interrupted), the trace so far with its footer and a summary with
     ``status = "error"`` are still written, then the exception propagates.
+
+    ``hosts`` are hosts the program provides (see :class:`~mpades.engine.Engine`);
+    ``prepare`` is called with the built world before anything is set up, so
+    such a program can wire its own parts to the world.
     """
     out = Path(out_dir) if out_dir is not None else None
     if out is not None:
@@ -260,7 +267,7 @@ def run(
     try:
         engine = Engine(prepared.world, prepared.agents, end_time=config.end_time,
                         seed=config.seed, recorder=recorder, host_options=options,
-                        realtime=config.realtime)
+                        realtime=config.realtime, hosts=hosts)
     except ValueError as exc:  # a world declaring impossible latencies
         raise ConfigError(f"config error: {source}: domain {config.domain!r}: {exc}") from None
     try:
@@ -271,6 +278,8 @@ def run(
     try:
         if stage is not None:
             prepared.world.output_dir = stage.path
+        if prepare is not None:
+            prepare(prepared.world)
         engine.setup()  # hosts, agents, then the world's own checks
     except BaseException:
         try:

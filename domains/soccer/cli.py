@@ -6,6 +6,9 @@
         [--set K=V ...]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
     mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
+    mpades soccer serve [--host H] [--port N] [--mode synch|realtime] [--left TEAM] [--right TEAM]
+        [--coach NAME] [--set K=V ...] --out DIR                    (domains.soccer.net.serve)
+    mpades soccer client TEAM [--name NAME] [--host H] [--port N]   (domains.soccer.net.client)
     mpades soccer advise LOG.rcg [LOG.rcg ...] [--team NAME] [--out FILE]   (coach.soccer_amdp)
 """
 
@@ -63,6 +66,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     v.add_argument("--host", default="127.0.0.1", help="address to serve on (default: 127.0.0.1)")
     v.add_argument("--no-browser", action="store_true", help="print the address, do not open it")
     v.set_defaults(func=cmd_view)
+
+    from domains.soccer.net.serve import register as register_net  # serve, client
+
+    register_net(ssub)
 
     # further actions from other packages (e.g. the coach's ``advise``), by entry point
     from importlib.metadata import entry_points

@@ -78,6 +78,18 @@ def test_explicit_groupings_and_mixed_hosts_give_the_serial_digest(serial_digest
     assert run(config(mixed, workers=3))["digest"] == serial_digest
 
 
+def test_a_host_the_program_gives_serves_external_agents(serial_digest):
+    from mpades.config import ConfigError
+    from mpades.hosts import HostOptions
+    from mpades.hosts.subprocess_host import SubprocessHost
+
+    external = [dict(RICH[0], host="external"), dict(RICH[1], host="external")]
+    given = SubprocessHost(HostOptions())
+    assert run(config(external), hosts={"external": given})["digest"] == serial_digest
+    with pytest.raises(ConfigError, match="host 'external' needs a host given by the program"):
+        run(config(external))
+
+
 def test_ray_actors_give_the_serial_digest(serial_digest):
     summary = run(config(RICH, "ray", workers=2))
     assert summary["digest"] == serial_digest

@@ -200,6 +200,29 @@ class Stadium(OnlineCoachDesk):
             client.outbox.append(self._out(client, text))
         return i
 
+    def reconnect_player(self, team: str, unum: int) -> int:
+        """``(reconnect TEAM UNUM)`` (``Stadium::reconnectPlayer``): the player comes back
+        onto the field and is sent ``(reconnect l PLAYMODE)`` and the parameters; returns
+        its index.  Refused during play_on, and for a team or player that is not there."""
+        s = self.state
+        if s.play_mode == PlayMode.play_on:
+            raise ConnectError("(error cannot_reconnect_while_playon)")
+        names = s.team_names
+        side = LEFT if team == names[0] else RIGHT if team == names[1] else 0
+        i = player_index(side, unum) if side and 1 <= unum <= N_TEAM else -1
+        client = self.players.get(i)
+        if client is None:
+            raise ConnectError("(error no_such_team_or_player)")
+        if not s.enabled[i]:  # back after a (bye)
+            s.enabled[i] = True
+            s.flags[i] = STAND | (GOALIE if s.goalie[i] else 0)
+        client.outbox.clear()
+        for text in init_msgs.player_init_sequence(
+                side_char(side), unum, s.play_mode, client.version, self.params,
+                self.player_params, self.types, self._changed_players(side), reconnect=True):
+            client.outbox.append(self._out(client, text))
+        return i
+
     def connect_coach(self, team: str, *, version: float = 19, protocol: str = "text") -> int:
         """Connect the online coach of ``team`` (``(init TEAM (version V))`` on 6002)."""
         side = self._team_side(team)

@@ -23,6 +23,14 @@ a team, as connection order does on the server.  ``params.protocol`` is
 content as structured data, see :mod:`domains.soccer.protocol.parse`);
 ``params.version`` is the client's protocol version (default 19).
 
+**Remote clients.**  An agent whose params say ``remote = true`` is a slot
+for a client that connects over the network (``host = "external"``, see
+:mod:`domains.soccer.net`): it is not connected at set-up; the world's
+``gateway`` (set before set-up by the program that serves the game) connects
+clients into the slots as their ``init`` arrives -- waiting, at set-up, until
+every player slot is taken or its connect time is up -- and is called once
+per step to serve connections, monitors and the trainer.
+
 **Sensations** are lists of messages: at tick 0 the ``init`` sequence, then
 after every step any command replies, what the player hears, ``sense_body``
 and, when its view is due, ``see``; the coach gets ``see_global`` each cycle
@@ -95,6 +103,10 @@ class SoccerWorld(WorldModel):
         "sayer": "domains.soccer.teams.coaches:SayerCoach",
     }
 
+    #: the network server's side of the game (:class:`domains.soccer.net.gateway.Gateway`),
+    #: set before set-up; ``None`` for a game of agents only
+    gateway: Any = None
+
     def __init__(self, **params: Any) -> None:
         try:
             p = SoccerParams.model_validate(params)
@@ -120,6 +132,7 @@ class SoccerWorld(WorldModel):
         self._scripted: dict[tuple[str, int], int] = {}
         self._pending: dict[str, list[Any]] = {}
         self._over = False
+        self._early_log: list[tuple[str, int, str]] = []
         self._steps = 0
         self._before_kick_off_steps = 0
         self.late_or_refused = 0
@@ -142,7 +155,15 @@ class SoccerWorld(WorldModel):
                 raise ConfigError(f"world.script: {exc}") from None
             for team, unum in players_named(self._script):
                 self._scripted[(team, unum)] = st.connect_player(team, unum=unum, silent=True)
+        remote = [info.name for info in ctx.agents if info.params.get("remote")]
+        if remote and self.gateway is None:
+            raise ConfigError(f"agent {remote[0]!r}: a remote client's slot needs a network "
+                              "server (mpades soccer serve)")
         for info in ctx.agents:
+            if info.params.get("remote"):
+                if info.name == remote[0]:  # the remote clients connect here, in order
+                    self.gateway.accept(self, remote)
+                continue
             role = info.role
             if role not in ROLES and (role == info.name or info.name.startswith(f"{role}-")):
                 role = "player"  # no role given: the config uses the agent's name for it
@@ -176,6 +197,10 @@ class SoccerWorld(WorldModel):
                                   f"{exc.reply}") from None
         if ex["log_dir"] is not None:
             st.open_logs(ex["log_dir"])
+            if st.rcl is not None:
+                for team, unum, text in self._early_log:
+                    st.rcl.player(st.state, team, unum, text)
+        self._early_log.clear()
         self._collect()
         ctx.sense_at(0, list(self._pending))
         ctx.schedule(self.cycle_ticks, "step")
@@ -190,6 +215,53 @@ class SoccerWorld(WorldModel):
             msgs = by_key.get(key)
             if msgs:
                 self._pending.setdefault(name, []).extend(msgs)
+
+    # ---- remote clients (the gateway's calls) ---------------------------------------------------
+
+    def connect_remote(self, slot: str, kind: str, team: str, *, version: float = 19,
+                       goalie: bool = False) -> tuple[int, list[str]]:
+        """Connect a remote ``player`` or ``coach`` of ``team`` into the agent slot ``slot``;
+        returns its player index (or coach side) and what it is sent at once (the init
+        sequence).  Raises :class:`ConnectError` with the server's reply."""
+        st = self.stadium
+        assert st is not None
+        if kind == "coach":
+            key = st.connect_coach(team, version=version)
+            client = st.coaches[key]
+        else:
+            key = st.connect_player(team, goalie=goalie, version=version)
+            client = st.players[key]
+            init = f"(init {team} (version {version:g}){' (goalie)' if goalie else ''})"
+            if st.rcl is not None:
+                st.rcl.player(st.state, team, key % 11 + 1, init)
+            else:  # connected at set-up, before the logs are open
+                self._early_log.append((team, key % 11 + 1, init))
+        self._clients[slot] = (kind, key)
+        msgs, client.outbox = client.outbox, []
+        return key, msgs
+
+    def reconnect_remote(self, team: str, unum: int) -> tuple[str, list[str]]:
+        """``(reconnect TEAM UNUM)``: the slot of that player and what it is sent at once."""
+        st = self.stadium
+        assert st is not None
+        i = st.reconnect_player(team, unum)
+        slot = next(name for name, key in self._clients.items() if key == ("player", i))
+        client = st.players[i]
+        if st.rcl is not None:
+            st.rcl.player(st.state, team, unum, f"(reconnect {team} {unum})")
+        msgs, client.outbox = client.outbox, []
+        return slot, msgs
+
+    def remote_note(self, slot: str, what: str, reason: str) -> None:
+        """Write ``WHAT TEAM_UNUM: REASON`` in the text log for a remote player (``Lost``
+        when its client is gone, ``Missed`` for a cycle without ``(done)``...)."""
+        st = self.stadium
+        kind, key = self._clients.get(slot, ("", 0))
+        if st is None or st.rcl is None or kind != "player":
+            return
+        s = st.state
+        st.rcl.write(s.time, s.stoppage,
+                     f"{what} {s.team_names[0 if key < 11 else 1]}_{key % 11 + 1}: {reason}")
 
     # ---- the kernel's calls ---------------------------------------------------------------------
 
@@ -225,8 +297,12 @@ class SoccerWorld(WorldModel):
             return
         st = self.stadium
         assert st is not None and self._ctx is not None
+        if self.gateway is not None:
+            self.gateway.service(self)
         self._run_script()
         st.step()
+        if self.gateway is not None:
+            self.gateway.after_step(self)
         self._steps += 1
         s = st.state
         if s.play_mode == PlayMode.before_kick_off:
@@ -270,6 +346,10 @@ class SoccerWorld(WorldModel):
         return self._over
 
     def finish(self) -> None:
+        if self.gateway is not None and self.stadium is not None:
+            # the last step's messages (time_over) reach remote clients, so they stop
+            self.gateway.farewell(self, {name: self._pending.pop(name) for name in
+                                         list(self._pending)})
         if self.stadium is not None:
             self.stadium.close()
             self._log_paths = list(self.stadium.log_paths)

@@ -1,0 +1,635 @@
+"""The UDP gateway: remote clients as agents of the soccer world.
+
+A client that connects over UDP is an ordinary mpades agent of the
+:class:`~domains.soccer.server.world.SoccerWorld` in a slot of the run
+config (``host = "external"``, ``params.remote = true``), so the same
+stadium, referee, logs and digest apply as for in-process agents.
+:class:`Gateway` is both the kernel's host of those agents and the world's
+``gateway``:
+
+* **Connecting.**  ``(init TEAM (version V)[ (goalie)])`` on the player port
+  (6000), the online coach's ``(init TEAM (version V))`` on 6002 and the
+  trainer's ``(init (version V))`` on 6001 are answered from a new socket per
+  client (its own port), as the server does; the client is connected into
+  the next free slot of its kind.  At set-up the world waits until every
+  player slot is taken (or ``connect_timeout_s`` is up); later inits are
+  served once per step.  ``(reconnect TEAM UNUM)`` (not in play_on) gives a
+  player slot a new client.  Messages other than an init to an init port get
+  the server's errors (``only_init_allowed_on_init_port`` for a known client).
+* **A cycle.**  A slot's sensation (the server's messages) goes out as
+  datagrams, one per message, NUL-terminated; in ``synch`` mode followed by
+  ``(think)``.  The commands the client sends are the cycle's actions; in
+  ``synch`` mode the cycle ends at its ``(done)`` -- or after
+  ``done_timeout_s`` (the server's 1250 ms), which counts as a missed cycle,
+  is written to the ``.rcl`` (``Missed TEAM_UNUM: ...``), and after
+  ``max_missed`` missed cycles in a row the client is no longer waited for
+  (until it sends ``(done)`` again).  In ``realtime`` mode steps are
+  ``cycle_s`` (100 ms) apart on the wall clock and a cycle takes what arrived
+  within 95 % of it.  Commands that come later belong
+  to the next cycle: they act a cycle late, as on the server.
+* **Faults.**  A client whose port is closed (killed: loopback answers
+  "unreachable") is gone: the ``.rcl`` gets ``Lost TEAM_UNUM: REASON``, its
+  body stays on the pitch, and it is no longer waited for.  Datagrams longer
+  than the server's 8192-byte buffer get ``(error illegal_command_form)``, as
+  does garbage (the stadium's parser answers); more than ``max_datagrams``
+  in one cycle are dropped and counted (``Flood`` in the ``.rcl``, once per
+  cycle).  Nothing received is ever executed: it is text for the command
+  parser.  The gateway binds only the host it is given (loopback by default).
+* **Monitors.**  ``(dispinit version V)`` on the player port gets the
+  parameters and then the monitor protocol's ``(show ...)`` after every step
+  (``(dispstart)`` kicks off, ``(dispbye)`` leaves).
+
+**Think time** (the hook for measured CPU, see ``domains/soccer/net/cpu.py``):
+``cpu_meter(slot)`` -- if given -- returns the CPU nanoseconds the client of
+``slot`` has used so far (its process and children), or ``None``.  It is read
+when the sensation goes out, at each command and at ``(done)``; the
+differences are the cycle's CPU time and each action's offset, which the
+slot's think clock turns into ticks (``think = { mode = "measured" }``).  With
+the default declared clock (0 ticks) the CPU time is reported but not
+charged, and a synch game's digest depends only on what the clients send.
+"""
+
+from __future__ import annotations
+
+import selectors
+import socket
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from domains.soccer.net import udp
+from domains.soccer.params import ServerParams
+from domains.soccer.protocol.commands import CommandError
+from domains.soccer.protocol.connect import (
+    CoachInit,
+    PlayerInit,
+    Reconnect,
+    parse_online_coach_init,
+    parse_player_init,
+    parse_trainer_init,
+)
+from domains.soccer.server.stadium import ConnectError
+from mpades.agent import Agent, ThinkContext
+from mpades.hosts import store_result
+
+if TYPE_CHECKING:
+    from domains.soccer.server.world import SoccerWorld
+    from mpades.agent_state import AgentState
+
+MODES = ("synch", "realtime")
+#: the protocol versions whose messages the server writes (7 and older get positional lists)
+MIN_VERSION, MAX_VERSION = 8.0, 19.0
+ILLEGAL_FORM = "(error illegal_command_form)"
+#: realtime mode: the share of a cycle whose commands still act in the next step
+REALTIME_WINDOW = 0.95
+
+
+class RemoteClient(Agent):
+    """The agent type of a remote client's slot: it thinks on the client's machine, reached
+    through the :class:`Gateway` (``host = "external"``), never in this process."""
+
+    def think(self, ctx: ThinkContext, sensation: Any) -> None:
+        raise RuntimeError("a remote client's slot thinks over the network (host 'external')")
+
+
+@dataclass
+class Remote:
+    """One connected client: its socket, its slot and its current cycle."""
+
+    slot: str
+    kind: str  # "player" | "coach"
+    sock: socket.socket
+    addr: tuple[str, int]
+    key: int  # the player's index, or the coach's side
+    #: commands received since the last result, each with the CPU ns used when it came
+    inbox: list[tuple[int, str]] = field(default_factory=list)
+    cpu_start: int = 0
+    sent_at: float = 0.0
+    done: bool = False
+    missed: int = 0
+    waited: bool = True
+    gone: str | None = None
+    received: int = 0  # datagrams in this cycle
+    flooded: bool = False
+
+
+@dataclass
+class Monitor:
+    sock: socket.socket
+    addr: tuple[str, int]
+    version: float
+
+
+@dataclass
+class GatewayStats:
+    """What the gateway counted (reported in the summary's metrics as ``net``)."""
+
+    datagrams_in: int = 0
+    datagrams_out: int = 0
+    oversized: int = 0
+    flooded: int = 0
+    missed_cycles: int = 0
+    lost: int = 0
+    refused_inits: int = 0
+    monitors: int = 0
+
+
+class Gateway:
+    """The network side of one game; see the module docstring.
+
+    ``host`` is the address every socket binds to; ``ports`` the player, trainer
+    and online-coach ports (0: any free one, see :attr:`ports` after binding).
+    """
+
+    def __init__(self, host: str = "127.0.0.1", ports: tuple[int, int, int] = (6000, 6001, 6002),
+                 *, mode: str = "synch", done_timeout_s: float = 1.25, max_missed: int = 20,
+                 connect_timeout_s: float = 60.0, cycle_s: float = 0.1,
+                 max_datagrams: int = 64,
+                 cpu_meter: Callable[[str], int | None] | None = None,
+                 log: Callable[[str], None] | None = None) -> None:
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+        self.host = host
+        self.mode = mode
+        self.done_timeout_s = done_timeout_s
+        self.max_missed = max_missed
+        self.connect_timeout_s = connect_timeout_s
+        self.cycle_s = cycle_s
+        self.max_datagrams = max_datagrams
+        self.cpu_meter = cpu_meter
+        self.log = log or (lambda line: None)
+        self.stats = GatewayStats()
+        self._sel = selectors.DefaultSelector()
+        self._init_socks: list[socket.socket] = []
+        try:
+            for port, handler in zip(ports, (self._on_player_port, self._on_trainer_port,
+                                             self._on_coach_port), strict=True):
+                sock = udp.open_socket(host, port)
+                self._init_socks.append(sock)
+                self._sel.register(sock, selectors.EVENT_READ, handler)
+        except OSError:
+            self.shutdown()
+            raise
+        #: the bound (player, trainer, online coach) ports
+        self.ports = tuple(s.getsockname()[1] for s in self._init_socks)
+        self.world: SoccerWorld | None = None
+        self._states: dict[str, AgentState] = {}
+        self._free: dict[str, list[str]] = {"player": [], "coach": []}
+        self.remotes: dict[str, Remote] = {}
+        self._by_addr: dict[tuple[str, int], Remote] = {}
+        self.monitors: list[Monitor] = []
+        self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
+        self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
+        self._closing = False  # the game is over
+        self._next_step: float | None = None  # realtime: when the next step is due
+
+    # ---- the kernel's host --------------------------------------------------------------------
+
+    def start(self, agents: list[AgentState], seed: int, tick_seconds: float) -> None:
+        """The slots: player slots in config order, then coach slots."""
+        for st in agents:
+            self._states[st.name] = st
+            kind = "coach" if st.role == "coach" else "player"
+            self._free[kind].append(st.name)
+
+    def submit(self, state: AgentState, t: int, sensation: Any, woken: bool, sent: int) -> None:
+        """Send the slot's messages to its client (then ``(think)`` in synch mode)."""
+        state.cycle.ready = False  # the result is collected when the engine needs it
+        r = self.remotes.get(state.name)
+        if r is None or r.gone:
+            return
+        for msg in sensation or ():
+            self._send(r, msg)
+        world = self.world
+        eye = True
+        if r.kind == "coach" and world is not None and world.stadium is not None:
+            client = world.stadium.coaches.get(r.key)
+            eye = bool(client and client.eye)
+        if self.mode == "synch" and eye:
+            self._send(r, "(think)")
+        r.done = not (self.mode == "synch" and eye and r.waited)
+        r.sent_at = time.monotonic()
+        r.cpu_start = self._cpu(r)
+        r.received = 0
+        r.flooded = False
+
+    def collect(self, state: AgentState) -> None:
+        """The slot's cycle: the commands until ``(done)`` (synch) or within the cycle."""
+        r = self.remotes.get(state.name)
+        if r is not None and not r.gone:
+            if self.mode == "synch":
+                deadline = r.sent_at + self.done_timeout_s
+                while not r.done and not r.gone:
+                    left = deadline - time.monotonic()
+                    if left <= 0:
+                        self._missed(r)
+                        break
+                    self._pump(left)
+            else:
+                left = r.sent_at + self.cycle_s * REALTIME_WINDOW - time.monotonic()
+                if left > 0:
+                    self._pump_until(time.monotonic() + left)
+            self._pump(0)
+        if r is None:
+            store_result(state, [], [], 0, 0)
+            return
+        cpu = (self._cpu(r) - r.cpu_start) if self.cpu_meter else 0
+        actions = [(max(c - r.cpu_start, 0), 0, text) for c, text in r.inbox]
+        r.inbox = []
+        store_result(state, actions, [], max(cpu, 0), 0)
+
+    def close(self) -> None:
+        """The kernel's host closes: nothing to do yet (the world still says goodbye;
+        :meth:`shutdown` closes the sockets)."""
+
+    def shutdown(self) -> None:
+        """Close every socket."""
+        for r in self.remotes.values():
+            r.sock.close()
+        for m in self.monitors:
+            m.sock.close()
+        if self._trainer is not None:
+            self._trainer[0].close()
+        for sock in self._init_socks:
+            sock.close()
+        self._sel.close()
+
+    # ---- the world's gateway ------------------------------------------------------------------
+
+    def accept(self, world: SoccerWorld, slots: list[str]) -> None:
+        """At set-up: serve inits until every player slot is taken (or time is up)."""
+        self.world = world
+        end = time.monotonic() + self.connect_timeout_s
+        while self._free["player"] and time.monotonic() < end:
+            self._pump(min(0.5, max(end - time.monotonic(), 0)))
+        if self._free["player"]:
+            self.log(f"{len(self._free['player'])} player slots still free after "
+                     f"{self.connect_timeout_s:g} s: kicking off without them")
+
+    def service(self, world: SoccerWorld) -> None:
+        """Once per step, before it: serve what waits on every socket; in realtime mode,
+        first wait (serving) until the step is due, one ``cycle_s`` after the last."""
+        self.world = world
+        if self.mode == "realtime":
+            now = time.monotonic()
+            if self._next_step is None or self._next_step < now - self.cycle_s:
+                self._next_step = now  # the first step, or far behind: do not race to catch up
+            self._pump_until(self._next_step)
+            self._next_step += self.cycle_s
+        self._pump(0)
+
+    def after_step(self, world: SoccerWorld) -> None:
+        """After a step: the monitors' ``show``."""
+        if self.monitors:
+            self._send_show(world)
+
+    def farewell(self, world: SoccerWorld, pending: dict[str, list[Any]]) -> None:
+        """The game is over: send what the last step left for each remote client (a client
+        that stops at ``time_over`` may close its port meanwhile: it is not lost)."""
+        self._closing = True
+        for slot, msgs in pending.items():
+            r = self.remotes.get(slot)
+            if r is not None and not r.gone:
+                for msg in msgs:
+                    self._send(r, msg)
+
+    def metrics(self) -> dict[str, int]:
+        """The gateway's counts (:class:`GatewayStats`) as a mapping."""
+        return dict(vars(self.stats))
+
+    # ---- sockets ------------------------------------------------------------------------------
+
+    def _cpu(self, r: Remote) -> int:
+        value = self.cpu_meter(r.slot) if self.cpu_meter is not None else None
+        return int(value) if value is not None else 0
+
+    def _pump_until(self, end: float) -> None:
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            self._pump(left)
+
+    def _pump(self, timeout: float) -> None:
+        """Wait up to ``timeout`` seconds for datagrams and handle all that are there."""
+        for key, _ in self._sel.select(timeout):
+            sock = key.fileobj
+            for _ in range(self.max_datagrams + 1):  # bounded: a flood cannot starve the rest
+                try:
+                    got = udp.receive(sock)  # type: ignore[arg-type]
+                except ConnectionRefusedError:
+                    self._gone(key.data, "its port is closed (the client is gone)")
+                    break
+                except OSError:
+                    break
+                if got is None:
+                    break
+                self.stats.datagrams_in += 1
+                key.data(sock, *got)
+
+    def _send(self, r: Remote, text: str) -> None:
+        try:
+            udp.send(r.sock, text)
+            self.stats.datagrams_out += 1
+        except ConnectionRefusedError:
+            self._gone(r, "its port is closed (the client is gone)")
+        except OSError as exc:
+            self._gone(r, f"cannot send to it: {exc.strerror or exc}")
+
+    def _reply(self, sock: socket.socket, addr: tuple[str, int], text: str) -> None:
+        try:
+            udp.send(sock, text, addr)
+            self.stats.datagrams_out += 1
+        except OSError:
+            pass  # an init port's reply to a client that is already gone
+
+    def _new_socket(self, addr: tuple[str, int]) -> socket.socket:
+        """The client's own socket: a new port, connected to the client (so only its
+        datagrams arrive, and a closed client port shows as ``ConnectionRefusedError``)."""
+        sock = udp.open_socket(self.host, 0)
+        sock.connect(addr)
+        return sock
+
+    # ---- the init ports -----------------------------------------------------------------------
+
+    def _on_player_port(self, sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+        try:
+            text = udp.decode(data)
+        except udp.DatagramTooLong:
+            self.stats.oversized += 1
+            self._reply(sock, addr, ILLEGAL_FORM)
+            return
+        if text.startswith("(dispinit"):
+            self._monitor_init(text, addr)
+            return
+        if addr in self._by_addr and self._by_addr[addr].kind == "player":
+            self._reply(sock, addr, "(error only_init_allowed_on_init_port)")
+            return
+        try:
+            init = parse_player_init(text)
+        except CommandError as exc:
+            self.stats.refused_inits += 1
+            self._reply(sock, addr, exc.reply)
+            return
+        world = self.world
+        if world is None:
+            return  # not set up yet: the client sends its init again
+        try:
+            if isinstance(init, Reconnect):
+                slot, msgs = world.reconnect_remote(init.team, init.unum)
+                r = self.remotes[slot]
+                self._drop(r)
+                self._attach(slot, "player", r.key, addr, msgs)
+                self.log(f"player {init.team} {init.unum} reconnected from {addr[0]}:{addr[1]}")
+                return
+            assert isinstance(init, PlayerInit)
+            names = world.stadium.state.team_names if world.stadium is not None else ()
+            if init.team not in names and all(names):
+                raise ConnectError("(error no_more_team)")
+            if not MIN_VERSION <= init.version < MAX_VERSION + 1 or not self._free["player"]:
+                raise ConnectError("(error no_more_player_or_goalie_or_illegal_client_version)")
+            slot = self._free["player"][0]
+            key, msgs = world.connect_remote(slot, "player", init.team, version=init.version,
+                                             goalie=init.goalie)
+        except ConnectError as exc:
+            self.stats.refused_inits += 1
+            self._reply(sock, addr, exc.reply)
+            return
+        self._free["player"].pop(0)
+        self._attach(slot, "player", key, addr, msgs)
+        self.log(f"player {init.team} {key % 11 + 1} connected from {addr[0]}:{addr[1]} "
+                 f"(version {init.version:g}{', goalie' if init.goalie else ''})")
+
+    def _on_coach_port(self, sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+        try:
+            text = udp.decode(data)
+            init = parse_online_coach_init(text)
+        except udp.DatagramTooLong:
+            self.stats.oversized += 1
+            self._reply(sock, addr, ILLEGAL_FORM)
+            return
+        except CommandError as exc:
+            self.stats.refused_inits += 1
+            self._reply(sock, addr, exc.reply)
+            return
+        assert isinstance(init, CoachInit)
+        world = self.world
+        if world is None or world.stadium is None:
+            return
+        if not self._free["coach"] or init.version >= MAX_VERSION + 1:
+            self.stats.refused_inits += 1
+            self._reply(sock, addr, "(error said_too_many_coaches)" if not self._free["coach"]
+                        else "(error illegal_client_version)")
+            return
+        # the slot of the coach's side: l-coach / r-coach (any free one for a new team)
+        names = world.stadium.state.team_names
+        side = "l" if names[0] == init.team else "r" if names[1] == init.team else None
+        free = [s for s in self._free["coach"] if side is None or s.startswith(side)]
+        if not free:
+            self._reply(sock, addr, "(error said_too_many_coaches)")
+            return
+        try:
+            key, msgs = world.connect_remote(free[0], "coach", init.team, version=init.version)
+        except ConnectError as exc:
+            self.stats.refused_inits += 1
+            self._reply(sock, addr, exc.reply)
+            return
+        self._free["coach"].remove(free[0])
+        self._attach(free[0], "coach", key, addr, msgs)
+        self.log(f"online coach of {init.team} connected from {addr[0]}:{addr[1]}")
+
+    def _on_trainer_port(self, sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+        world = self.world
+        try:
+            text = udp.decode(data)
+        except udp.DatagramTooLong:
+            self.stats.oversized += 1
+            self._reply(sock, addr, ILLEGAL_FORM)
+            return
+        if world is None or world.stadium is None or world.trainer is None:
+            return
+        sp: ServerParams = world.server_params
+        if not (sp.coach or sp.coach_w_referee):
+            self._reply(sock, addr, "(error connected_offline_coach_without_coach_mode)")
+            return
+        if self._trainer is not None:
+            self._reply(sock, addr, "(error said_too_many_coaches)" if text.startswith("(init")
+                        else "(error only_init_allowed_on_init_port)")
+            return
+        try:
+            init = parse_trainer_init(text)
+        except CommandError as exc:
+            self._reply(sock, addr, exc.reply)
+            return
+        own = self._new_socket(addr)
+        self._trainer = (own, addr)
+        self._sel.register(own, selectors.EVENT_READ, self._on_trainer)
+        from domains.soccer.protocol import init_msgs
+
+        st = world.stadium
+        for msg in init_msgs.coach_init_sequence(None, init.version, st.params,
+                                                 st.player_params, st.types):
+            self._reply(own, addr, msg)
+        self.log(f"trainer connected from {addr[0]}:{addr[1]}")
+
+    def _on_trainer(self, sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+        world = self.world
+        assert world is not None and world.trainer is not None and world.stadium is not None
+        try:
+            text = udp.decode(data)
+        except udp.DatagramTooLong:
+            self.stats.oversized += 1
+            self._reply(sock, addr, ILLEGAL_FORM)
+            return
+        if text.strip() == "(done)":
+            return
+        st = world.stadium
+        if st.rcl is not None:
+            st.rcl.trainer(st.state, text)
+        reply = world.trainer.execute(text)
+        if reply:
+            self._reply(sock, addr, reply)
+
+    # ---- clients ------------------------------------------------------------------------------
+
+    def _attach(self, slot: str, kind: str, key: int, addr: tuple[str, int],
+                msgs: list[str]) -> None:
+        sock = self._new_socket(addr)
+        r = Remote(slot, kind, sock, addr, key)
+        self.remotes[slot] = r
+        self._by_addr[addr] = r
+        self._sel.register(sock, selectors.EVENT_READ, self._client_handler(r))
+        for msg in msgs:
+            self._send(r, msg)
+
+    def _drop(self, r: Remote) -> None:
+        """Forget ``r``'s socket (its slot gets a new client)."""
+        r.gone, r.done = "replaced by a reconnect", True  # a cycle waiting for it ends
+        try:
+            self._sel.unregister(r.sock)
+        except (KeyError, ValueError):
+            pass
+        r.sock.close()
+        self._by_addr.pop(r.addr, None)
+
+    def _client_handler(self, r: Remote) -> Callable[..., None]:
+        def handle(sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+            self._on_client(r, data)
+        handle.remote = r  # type: ignore[attr-defined]
+        return handle
+
+    def _on_client(self, r: Remote, data: bytes) -> None:
+        if r.gone:
+            return
+        r.received += 1
+        if r.received > self.max_datagrams:
+            self.stats.flooded += 1
+            if not r.flooded:
+                r.flooded = True
+                assert self.world is not None
+                self.world.remote_note(r.slot, "Flood", f"more than {self.max_datagrams} "
+                                       "datagrams in one cycle; the rest of the cycle is dropped")
+            return
+        try:
+            text = udp.decode(data)
+        except udp.DatagramTooLong as exc:
+            self.stats.oversized += 1
+            assert self.world is not None
+            self.world.remote_note(r.slot, "Refused", f"{exc}; answered {ILLEGAL_FORM}")
+            self._send(r, ILLEGAL_FORM)
+            return
+        if text.strip() == "(done)":
+            r.done = True
+            if not r.waited:
+                r.waited = True
+                r.missed = 0
+            return
+        r.inbox.append((self._cpu(r) if self.cpu_meter else 0, text))
+
+    def _missed(self, r: Remote) -> None:
+        """No ``(done)`` within the timeout: a missed cycle."""
+        self.stats.missed_cycles += 1
+        r.missed += 1
+        world = self.world
+        assert world is not None
+        reason = f"no (done) within {self.done_timeout_s * 1000:g} ms"
+        if r.missed >= self.max_missed:
+            r.waited = False
+            reason += f", {r.missed} cycles in a row: no longer waited for"
+        world.remote_note(r.slot, "Missed", reason)
+        self.log(f"{r.slot}: missed a cycle ({reason})")
+
+    def _gone(self, handler_or_remote: Any, reason: str) -> None:
+        r = handler_or_remote if isinstance(handler_or_remote, Remote) else getattr(
+            handler_or_remote, "remote", None)
+        if r is None or r.gone or self._closing:
+            return
+        r.gone = reason
+        r.done = True
+        self.stats.lost += 1
+        try:
+            self._sel.unregister(r.sock)
+        except (KeyError, ValueError):
+            pass
+        if self.world is not None:
+            self.world.remote_note(r.slot, "Lost", reason)
+        self.log(f"{r.slot}: lost: {reason}")
+
+    # ---- monitors -----------------------------------------------------------------------------
+
+    def _monitor_init(self, text: str, addr: tuple[str, int]) -> None:
+        from domains.soccer.net.monitor import monitor_init_messages, parse_dispinit
+
+        version = parse_dispinit(text)
+        world = self.world
+        if version is None or world is None or world.stadium is None:
+            self._reply(self._init_socks[0], addr, ILLEGAL_FORM)
+            return
+        sock = self._new_socket(addr)
+        mon = Monitor(sock, addr, version)
+        self.monitors.append(mon)
+        self.stats.monitors += 1
+        self._sel.register(sock, selectors.EVENT_READ, self._monitor_handler(mon))
+        for msg in monitor_init_messages(world.stadium):
+            self._reply(sock, addr, msg)
+        self.log(f"monitor (version {version:g}) connected from {addr[0]}:{addr[1]}")
+
+    def _monitor_handler(self, mon: Monitor) -> Callable[..., None]:
+        def handle(sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
+            from domains.soccer.net.monitor import monitor_command
+
+            world = self.world
+            try:
+                text = udp.decode(data)
+            except udp.DatagramTooLong:
+                self._reply(sock, addr, ILLEGAL_FORM)
+                return
+            if world is None or world.stadium is None:
+                return
+            if text.strip() == "(dispbye)":
+                self._sel.unregister(sock)
+                sock.close()
+                self.monitors.remove(mon)
+                return
+            reply = monitor_command(world.stadium, text)
+            if reply:
+                self._reply(sock, addr, reply)
+        return handle
+
+    def _send_show(self, world: SoccerWorld) -> None:
+        from domains.soccer.net.monitor import ShowFeed
+
+        st = world.stadium
+        assert st is not None
+        if self._feed is None or self._feed.stadium is not st:
+            self._feed = ShowFeed(st)
+        text = self._feed.show()
+        for mon in list(self.monitors):
+            try:
+                udp.send(mon.sock, text)
+                self.stats.datagrams_out += 1
+            except OSError:  # the monitor is gone
+                self._sel.unregister(mon.sock)
+                mon.sock.close()
+                self.monitors.remove(mon)

@@ -1,0 +1,108 @@
+"""The UDP server end to end: our teams as client processes on real loopback sockets."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from domains.soccer.rcg_reader import read_rcg
+from tests.domains.soccer.net.helpers import client_process, play_served, rcl_lines
+
+
+def test_base_as_eleven_udp_clients_plays_a_full_half_against_base(tmp_path: Path) -> None:
+    summary, (proc,) = play_served(tmp_path, left="base", half_time=300,
+                                   clients=lambda gw: [client_process(gw.ports[0])])
+    m = summary["metrics"]
+    assert summary["status"] == "ok"
+    assert (m["cycles"], m["play_mode"]) == (3000, "time_over")
+    assert (m["team_l"], m["team_r"]) == ("base", "remote")
+    assert m["net"]["missed_cycles"] == 0 and m["net"]["lost"] == 0
+    assert summary["lost"] == {}
+    # the remote team plays: it has the ball, and every one of its players sends commands
+    assert m["possession_r"] > 0.2, m
+    rcl = rcl_lines(tmp_path)
+    for unum in range(1, 12):
+        sent = [ln for ln in rcl if f"\tRecv remote_{unum}: " in ln]
+        assert len(sent) > 2000, (unum, len(sent))
+    assert "Recv remote_1: (init remote (version 19) (goalie))" in rcl[0] + "\n".join(rcl[:40])
+    # the game log has the whole half, both teams' 22 players on it
+    (rcg,) = tmp_path.glob("*.rcg")
+    game = read_rcg(rcg)
+    assert game.shows[-1].time == 3000
+    out, err = proc.communicate()
+    assert proc.returncode == 0, err
+    assert "remote: 11 players" in out
+    saved = json.loads((tmp_path / "summary.json").read_text())
+    assert saved["metrics"]["net"]["datagrams_in"] > 3000 * 11
+
+
+def _short_game(out: Path) -> dict:
+    summary, (proc,) = play_served(out, left="base", half_time=15,
+                                   clients=lambda gw: [client_process(gw.ports[0], seed=3)])
+    assert proc.returncode == 0
+    return summary
+
+
+def test_synch_mode_with_declared_think_time_gives_the_same_digest_twice(tmp_path: Path) -> None:
+    a, b = _short_game(tmp_path / "a"), _short_game(tmp_path / "b")
+    assert a["metrics"]["cycles"] == 150
+    assert a["metrics"]["commands"] > 150 * 11
+    assert a["digest"] == b["digest"]
+    def game(m: dict) -> dict:  # the game, not the log names or the traffic's timing
+        return {k: v for k, v in m.items() if k not in ("logs", "net")}
+
+    assert game(a["metrics"]) == game(b["metrics"])
+    rcl_a, rcl_b = rcl_lines(tmp_path / "a"), rcl_lines(tmp_path / "b")
+    assert rcl_a == rcl_b
+
+
+def test_realtime_mode_paces_cycles_by_the_wall_clock(tmp_path: Path) -> None:
+    summary, (proc,) = play_served(
+        tmp_path, left="chasers", half_time=2, mode="realtime",
+        world={"synch_mode": False, "kick_off_wait": 10},
+        clients=lambda gw: [client_process(gw.ports[0], team="chasers")])
+    m = summary["metrics"]
+    assert (m["cycles"], m["play_mode"]) == (20, "time_over")
+    # 30 steps 100 ms apart: the run cannot be faster than the wall clock allows
+    assert summary["wall_s"] >= 0.1 * (m["steps"] - 1) - 0.05, summary["wall_s"]
+    sent = [ln for ln in rcl_lines(tmp_path) if "\tRecv remote_" in ln and "(init" not in ln]
+    assert len({ln.split(",")[0] for ln in sent}) > 10  # remote commands in most cycles
+    assert proc.returncode == 0
+
+
+def test_a_monitor_gets_the_parameters_and_a_show_after_every_step(tmp_path: Path) -> None:
+    import socket
+
+    from domains.soccer.net import udp
+    from domains.soccer.rcg_reader import parse_show
+
+    got: list[str] = []
+
+    def watch(gw) -> None:
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.settimeout(5)
+        s.sendto(udp.encode("(dispinit version 5)"), ("127.0.0.1", gw.ports[0]))
+        try:
+            while True:
+                text = udp.decode(s.recv(65536))
+                got.append(text)
+                if text.startswith("(show 20 "):
+                    return
+        except TimeoutError:
+            return
+
+    summary, _ = play_served(tmp_path, left="statues", half_time=2, during=watch,
+                             world={"kick_off_wait": 10},
+                             clients=lambda gw: [client_process(gw.ports[0], team="statues")])
+    assert got[0].startswith("(server_param (audio_cut_dist 50)")
+    assert got[1].startswith("(player_param ")
+    assert all(t.startswith("(player_type (id ") for t in got[2:20])
+    shows = [t for t in got if t.startswith("(show ")]
+    assert shows and shows[-1].startswith("(show 20 (pm 2) (tm statues remote 0 0) ((b) ")
+    times = [int(t.split()[1]) for t in shows]
+    assert times == sorted(times)
+    # the rest of the line is the game log's show record: 22 players
+    last = shows[-1]
+    record = "(show 20" + last[last.index(") ((b)") + 1:]
+    show = parse_show(record)
+    assert [p.side for p in show.players].count("r") == 11
