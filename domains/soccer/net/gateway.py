@@ -23,9 +23,9 @@ stadium, referee, logs and digest apply as for in-process agents.
   ``done_timeout_s`` (the server's 1250 ms), which counts as a missed cycle,
   is written to the ``.rcl`` (``Missed TEAM_UNUM: ...``), and after
   ``max_missed`` missed cycles in a row the client is no longer waited for
-  (until it sends ``(done)`` again).  In ``realtime`` mode steps are
-  ``cycle_s`` (100 ms) apart on the wall clock and a cycle takes what arrived
-  within 95 % of it.  Commands that come later belong
+  (until it sends ``(done)`` again).  In ``realtime`` mode the kernel paces
+  the run (``realtime = 1.0`` in the run config: steps 100 ms apart on the
+  wall clock) and a cycle takes what arrived within 95 % of ``cycle_s``.  Commands that come later belong
   to the next cycle: they act a cycle late, as on the server.
 * **Faults.**  A client whose port is closed (killed: loopback answers
   "unreachable") is gone: the ``.rcl`` gets ``Lost TEAM_UNUM: REASON``, its
@@ -182,7 +182,6 @@ class Gateway:
         self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
         self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
         self._closing = False  # the game is over
-        self._next_step: float | None = None  # realtime: when the next step is due
 
     # ---- the kernel's host --------------------------------------------------------------------
 
@@ -268,15 +267,8 @@ class Gateway:
                      f"{self.connect_timeout_s:g} s: kicking off without them")
 
     def service(self, world: SoccerWorld) -> None:
-        """Once per step, before it: serve what waits on every socket; in realtime mode,
-        first wait (serving) until the step is due, one ``cycle_s`` after the last."""
+        """Once per step, before it: serve what waits on every socket."""
         self.world = world
-        if self.mode == "realtime":
-            now = time.monotonic()
-            if self._next_step is None or self._next_step < now - self.cycle_s:
-                self._next_step = now  # the first step, or far behind: do not race to catch up
-            self._pump_until(self._next_step)
-            self._next_step += self.cycle_s
         self._pump(0)
 
     def after_step(self, world: SoccerWorld) -> None:

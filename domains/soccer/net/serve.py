@@ -70,13 +70,15 @@ def remote_slots(side: str, *, coach: bool) -> list[dict[str, Any]]:
     return out
 
 
-def serve_config(left: str | None, right: str | None, *, seed: int = 0,
+def serve_config(left: str | None, right: str | None, *, mode: str = "synch", seed: int = 0,
                  coaches: dict[str, str] | None = None, world: dict[str, Any] | None = None,
                  trace: bool = False) -> dict[str, Any]:
     """The run config of a served game: our teams in-process, slots for the rest.
 
     The side remote clients join first comes first in the config, so the first
-    team to connect is on the left, as on the server.
+    team to connect is on the left, as on the server.  ``mode`` "realtime" has
+    the kernel pace the run to the wall clock; ``synch_mode`` (what clients
+    read in ``server_param``) follows the mode unless ``world`` sets it.
     """
     from domains.soccer.cli import END_TIME_LIMIT
     from domains.soccer.teams import coach_agent, team_agents
@@ -97,8 +99,12 @@ def serve_config(left: str | None, right: str | None, *, seed: int = 0,
             raise UserError(f"--coach {side}={coach}: our coach needs our team on that side "
                             f"(--{'left' if side == 'l' else 'right'} TEAM)")
         agents.append(coach_agent(coach, side, team.rpartition(":")[2]))
-    return {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
-            "world": dict(world or {}), "agents": agents}
+    world = {"synch_mode": mode == "synch", **(world or {})}
+    config = {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
+              "world": world, "agents": agents}
+    if mode == "realtime":
+        config["realtime"] = 1.0
+    return config
 
 
 def serve(config: dict[str, Any], out: Path, gateway: Any) -> dict[str, Any]:
@@ -131,9 +137,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
     out = Path(args.out)
     world = _world_params(args.set, out)
-    world.setdefault("synch_mode", args.mode == "synch")  # clients read it in server_param
     try:
-        config = serve_config(args.left, args.right, seed=args.seed,
+        config = serve_config(args.left, args.right, mode=args.mode, seed=args.seed,
                               coaches=_coaches(args.coach), world=world, trace=args.trace)
     except TeamError as exc:
         raise UserError(str(exc)) from None

@@ -16,7 +16,7 @@ from domains.soccer.net.gateway import Gateway
 from domains.soccer.net.serve import serve, serve_config
 
 #: a short game: one half of ``half_time`` seconds, no extra time
-SHORT = {"nr_normal_halfs": 1, "nr_extra_halfs": 0, "synch_mode": True}
+SHORT = {"nr_normal_halfs": 1, "nr_extra_halfs": 0}
 
 
 def client_process(port: int, team: str = "base", name: str = "remote", players: int = 11,
@@ -36,8 +36,9 @@ def play_served(out: Path, *, left: str = "base", half_time: int = 10,
     once the ports are bound); ``during`` runs in a thread while the game plays.
     Returns the summary and what ``clients`` returned (processes are waited for)."""
     gw = Gateway("127.0.0.1", (0, 0, 0), connect_timeout_s=30, **gateway)
-    config = serve_config(left, None, world={**SHORT, "half_time": half_time,
-                                             "log_dir": str(out), **(world or {})})
+    config = serve_config(left, None, mode=gw.mode,
+                          world={**SHORT, "half_time": half_time, "log_dir": str(out),
+                                 **(world or {})})
     started = clients(gw)
     helper = threading.Thread(target=during, args=(gw,), daemon=True) if during else None
     if helper is not None:

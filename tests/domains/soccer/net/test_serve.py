@@ -59,7 +59,7 @@ def test_synch_mode_with_declared_think_time_gives_the_same_digest_twice(tmp_pat
 def test_realtime_mode_paces_cycles_by_the_wall_clock(tmp_path: Path) -> None:
     summary, (proc,) = play_served(
         tmp_path, left="chasers", half_time=2, mode="realtime",
-        world={"synch_mode": False, "kick_off_wait": 10},
+        world={"kick_off_wait": 10},
         clients=lambda gw: [client_process(gw.ports[0], team="chasers")])
     m = summary["metrics"]
     assert (m["cycles"], m["play_mode"]) == (20, "time_over")
