@@ -47,6 +47,8 @@ differences are the cycle's CPU time and each action's offset, which the
 slot's think clock turns into ticks (``think = { mode = "measured" }``).  With
 the default declared clock (0 ticks) the CPU time is reported but not
 charged, and a synch game's digest depends only on what the clients send.
+Wiring it: ``Gateway(..., cpu_meter=meter)`` and
+``serve_config(..., remote_think={"mode": "measured", "cpu_scale": 1.0})``.
 """
 
 from __future__ import annotations

@@ -60,10 +60,16 @@ def register(ssub: argparse._SubParsersAction) -> None:
     register_client(ssub)
 
 
-def remote_slots(side: str, *, coach: bool) -> list[dict[str, Any]]:
-    """The ``[[agents]]`` entries of one side's remote clients: 11 players, a coach."""
+def remote_slots(side: str, *, coach: bool, think: dict[str, Any] | None = None
+                 ) -> list[dict[str, Any]]:
+    """The ``[[agents]]`` entries of one side's remote clients: 11 players, a coach.
+
+    ``think`` is the players' think-time source (default: the run's, declared 0
+    ticks); ``{"mode": "measured"}`` charges what the gateway's ``cpu_meter`` reports.
+    """
     out = [{"name": f"{side}{unum}", "type": SLOT_TYPE, "role": "player", "host": "external",
-            "params": {"remote": True}} for unum in range(1, 12)]
+            "params": {"remote": True}, **({"think": think} if think else {})}
+           for unum in range(1, 12)]
     if coach:
         out.append({"name": f"{side}-coach", "type": SLOT_TYPE, "role": "coach",
                     "host": "external", "params": {"remote": True}})
@@ -72,13 +78,15 @@ def remote_slots(side: str, *, coach: bool) -> list[dict[str, Any]]:
 
 def serve_config(left: str | None, right: str | None, *, mode: str = "synch", seed: int = 0,
                  coaches: dict[str, str] | None = None, world: dict[str, Any] | None = None,
-                 trace: bool = False) -> dict[str, Any]:
+                 trace: bool = False, remote_think: dict[str, Any] | None = None
+                 ) -> dict[str, Any]:
     """The run config of a served game: our teams in-process, slots for the rest.
 
     The side remote clients join first comes first in the config, so the first
     team to connect is on the left, as on the server.  ``mode`` "realtime" has
     the kernel pace the run to the wall clock; ``synch_mode`` (what clients
-    read in ``server_param``) follows the mode unless ``world`` sets it.
+    read in ``server_param``) follows the mode unless ``world`` sets it;
+    ``remote_think`` is the remote players' think-time source (:func:`remote_slots`).
     """
     from domains.soccer.cli import END_TIME_LIMIT
     from domains.soccer.teams import coach_agent, team_agents
@@ -87,7 +95,7 @@ def serve_config(left: str | None, right: str | None, *, mode: str = "synch", se
     agents: list[dict[str, Any]] = []
     for side, team in (("l", left), ("r", right)):
         if team is None:
-            agents += remote_slots(side, coach=side not in coaches)
+            agents += remote_slots(side, coach=side not in coaches, think=remote_think)
         else:
             agents += team_agents(team, side, team.rpartition(":")[2])
     if left is not None and right is not None and left == right:

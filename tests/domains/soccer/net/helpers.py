@@ -7,6 +7,7 @@ import socket
 import subprocess
 import sys
 import threading
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -56,6 +57,14 @@ def play_served(out: Path, *, left: str = "base", half_time: int = 10,
     if helper is not None:
         helper.join(timeout=10)
     return summary, started
+
+
+def wait_for(cond: Callable[[], bool], timeout: float = 30.0) -> None:
+    """Sleep in small steps until ``cond()`` holds (fails after ``timeout`` seconds)."""
+    end = time.monotonic() + timeout
+    while not cond():
+        assert time.monotonic() < end, "timed out"
+        time.sleep(0.01)
 
 
 def rcl_lines(out: Path) -> list[str]:

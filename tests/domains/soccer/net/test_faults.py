@@ -5,19 +5,17 @@ from __future__ import annotations
 import os
 import signal
 import socket
-import time
 from pathlib import Path
 
 from domains.soccer.net import udp
 from domains.soccer.net.gateway import Gateway
-from tests.domains.soccer.net.helpers import RawPlayer, client_process, play_served, rcl_lines
-
-
-def _wait(cond, timeout: float = 30.0) -> None:
-    end = time.monotonic() + timeout
-    while not cond():
-        assert time.monotonic() < end, "timed out"
-        time.sleep(0.01)
+from tests.domains.soccer.net.helpers import (
+    RawPlayer,
+    client_process,
+    play_served,
+    rcl_lines,
+    wait_for,
+)
 
 
 def test_a_client_process_killed_mid_game_is_lost_and_the_game_completes(tmp_path: Path) -> None:
@@ -28,7 +26,7 @@ def test_a_client_process_killed_mid_game_is_lost_and_the_game_completes(tmp_pat
         return procs
 
     def kill_mid_game(gw: Gateway) -> None:
-        _wait(lambda: gw.world is not None and gw.world.stadium is not None
+        wait_for(lambda: gw.world is not None and gw.world.stadium is not None
               and gw.world.stadium.state.stoppage + gw.world.stadium.state.time >= 60)
         os.kill(procs[0].pid, signal.SIGKILL)
 
@@ -52,7 +50,7 @@ def _raw_eleventh(gw: Gateway, behave, players: int = 10) -> list:
     proc = client_process(gw.ports[0], team="statues", players=players)
 
     def run() -> None:
-        _wait(lambda: len(gw.remotes) >= players)
+        wait_for(lambda: len(gw.remotes) >= players)
         behave(raw, raw.connect())
 
     threading.Thread(target=run, daemon=True).start()

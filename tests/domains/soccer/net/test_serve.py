@@ -106,3 +106,86 @@ def test_a_monitor_gets_the_parameters_and_a_show_after_every_step(tmp_path: Pat
     record = "(show 20" + last[last.index(") ((b)") + 1:]
     show = parse_show(record)
     assert [p.side for p in show.players].count("r") == 11
+
+
+def test_a_remote_online_coach_on_its_port_is_heard_by_its_players(tmp_path: Path) -> None:
+    import socket
+    import threading
+
+    from domains.soccer.net import udp
+    from tests.domains.soccer.net.helpers import RawPlayer, wait_for
+
+    seen: dict = {"coach": [], "heard": []}
+
+    def clients(gw) -> list:
+        raw = RawPlayer(gw.ports[0])
+        proc = client_process(gw.ports[0], team="statues", players=10)
+
+        def player() -> None:
+            wait_for(lambda: len(gw.remotes) >= 10)
+            raw.connect()
+            raw.send("(clang (ver 7 8))")
+            while (text := raw.recv()) is not None and "time_over" not in text:
+                if "online_coach" in text:
+                    seen["heard"].append(text)
+                if text == "(think)":
+                    raw.send("(done)")
+
+        def coach() -> None:
+            wait_for(lambda: len(gw.remotes) >= 11)
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.settimeout(5)
+            s.sendto(udp.encode("(init remote (version 19))"), ("127.0.0.1", gw.ports[2]))
+            data, server = s.recvfrom(65536)
+            seen["coach"].append(udp.decode(data))
+            s.sendto(udp.encode("(eye on)"), server)
+            s.sendto(udp.encode('(say (freeform "hello"))'), server)
+            try:
+                while True:
+                    text = udp.decode(s.recv(65536))
+                    seen["coach"].append(text)
+                    if text == "(think)":
+                        s.sendto(udp.encode("(done)"), server)
+            except (TimeoutError, OSError):
+                pass
+
+        for f in (player, coach):
+            threading.Thread(target=f, daemon=True).start()
+        return [proc]
+
+    summary, _ = play_served(tmp_path, left="statues", half_time=3, clients=clients,
+                             world={"kick_off_wait": 30})
+    assert summary["metrics"]["cycles"] == 30
+    coach = seen["coach"]
+    assert coach[0] == "(init r ok)"
+    assert "(ok eye on)" in coach and "(ok say)" in coach
+    assert any(t.startswith("(see_global ") for t in coach) and "(think)" in coach
+    assert any(t.endswith(' online_coach_right (freeform "hello"))') for t in seen["heard"])
+    assert summary["metrics"]["coach_messages_r"] == 1
+
+
+def test_the_cpu_meter_hook_charges_a_remote_players_think_time(tmp_path: Path) -> None:
+    """The hook for measured CPU: what ``cpu_meter`` reports between the sensation and
+    the commands is the slot's think time (here a fake meter: 150 ms a reading for r3)."""
+    from domains.soccer.net.gateway import Gateway
+    from domains.soccer.net.serve import serve, serve_config
+    from tests.domains.soccer.net.helpers import SHORT
+
+    readings: dict[str, int] = {}
+
+    def meter(slot: str) -> int:
+        readings[slot] = readings.get(slot, 0) + (150_000_000 if slot == "r3" else 0)
+        return readings[slot]
+
+    gw = Gateway("127.0.0.1", (0, 0, 0), cpu_meter=meter)
+    config = serve_config("statues", None, world={**SHORT, "half_time": 2, "kick_off_wait": 5,
+                                                  "log_dir": str(tmp_path)},
+                          remote_think={"mode": "measured"})
+    proc = client_process(gw.ports[0], team="chasers")
+    summary = serve(config, tmp_path, gw)
+    proc.wait(timeout=30)
+    think = summary["think"]
+    assert think["r3"]["mode"] == "measured" and min(map(int, think["r3"]["histogram"])) >= 15
+    assert think["r4"]["max_ticks"] == 0
+    # r3 thinks 15 ticks a cycle: it starts a cycle every other step, the others every step
+    assert think["r3"]["cycles"] < 0.6 * think["r4"]["cycles"]
