@@ -518,6 +518,9 @@ class Gateway:
             return
         r.received += 1
         if r.received > self.max_datagrams:
+            if data.rstrip(b"\0") == b"(done)":  # costs nothing: the cycle still ends
+                r.done = True
+                return
             self.stats.flooded += 1
             if not r.flooded:
                 r.flooded = True
@@ -540,6 +543,10 @@ class Gateway:
                 r.missed = 0
             return
         r.inbox.append((self._cpu(r) if self.cpu_meter else 0, text))
+        if text.strip() == "(bye)":  # the stadium takes the player off; nobody to wait for
+            r.gone, r.done = "said (bye)", True
+            self._sel.unregister(r.sock)
+            self.log(f"{r.slot}: said (bye)")
 
     def _missed(self, r: Remote) -> None:
         """No ``(done)`` within the timeout: a missed cycle."""

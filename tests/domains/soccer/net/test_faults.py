@@ -81,6 +81,9 @@ def test_garbage_oversized_and_flooding_get_the_servers_errors(tmp_path: Path) -
             if thinks == 5:
                 for _ in range(200):
                     raw.send("(turn 1)")
+            if thinks == 8:
+                raw.send("(bye)")  # and never a (done) again: nobody waits for it
+                return
             raw.send("(done)")
 
     summary, (proc, raw) = play_served(tmp_path, left="statues", half_time=10,
@@ -96,7 +99,8 @@ def test_garbage_oversized_and_flooding_get_the_servers_errors(tmp_path: Path) -
     assert any(ln.startswith(f"Refused remote_{u}: a datagram of more than 8192 bytes") for ln in mine)
     assert any(ln.startswith(f"Flood remote_{u}: more than 64 datagrams") for ln in mine)
     assert m["net"]["oversized"] == 1 and m["net"]["flooded"] > 0
-    assert summary["lost"] == {} and m["net"]["lost"] == 0
+    assert f"Recv remote_{u}: (bye)" in mine
+    assert summary["lost"] == {} and m["net"]["lost"] == 0 and m["net"]["missed_cycles"] == 0
 
 
 def test_a_client_that_never_sends_done_misses_cycles_then_is_not_waited_for(
