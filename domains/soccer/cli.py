@@ -5,7 +5,7 @@
     mpades soccer match --left TEAM --right TEAM [--coach NAME | --advice FILE] --seed N --out DIR
         [--set K=V ...]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
-    mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
+    mpades soccer view GAME.rcg|--live HOST:PORT [--port N] [--host H] [--no-browser]
     mpades soccer serve [--host H] [--port N] [--mode synch|realtime] [--left TEAM] [--right TEAM]
         [--coach NAME] [--set K=V ...] --out DIR                    (domains.soccer.net.serve)
     mpades soccer client TEAM [--name NAME] [--host H] [--port N]   (domains.soccer.net.client)
@@ -60,8 +60,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_script)
 
-    v = ssub.add_parser("view", help="replay a game log (.rcg) in the browser")
-    v.add_argument("game", help="an rcg v4-v6 game log, ours or rcssserver's (.rcg or .rcg.gz)")
+    v = ssub.add_parser("view", help="replay a game log (.rcg) in the browser, or follow a "
+                        "live game (--live)")
+    v.add_argument("game", nargs="?",
+                   help="an rcg v4-v6 game log, ours or rcssserver's (.rcg or .rcg.gz)")
+    v.add_argument("--live", metavar="HOST:PORT",
+                   help="follow the game of the server at HOST:PORT (its player port), as a "
+                   "monitor does")
     v.add_argument("--port", type=int, default=0, help="local port (default: any free one)")
     v.add_argument("--host", default="127.0.0.1", help="address to serve on (default: 127.0.0.1)")
     v.add_argument("--no-browser", action="store_true", help="print the address, do not open it")
@@ -230,13 +235,27 @@ def cmd_view(args: argparse.Namespace) -> int:
     from domains.soccer.rcg_reader import RcgError
     from domains.soccer.viewer.server import ViewerServer
 
+    live = None
+    if (args.game is None) == (args.live is None):
+        raise UserError("view needs a game log or --live HOST:PORT (one of them)")
+    if args.live is not None:
+        from domains.soccer.net.live import LiveFeed
+
+        host, _, port = args.live.rpartition(":")
+        if not host or not port.isdigit():
+            raise UserError(f"--live {args.live!r}: expected HOST:PORT, e.g. 127.0.0.1:6000")
+        try:
+            live = LiveFeed(host, int(port)).start()
+        except OSError as exc:
+            raise UserError(f"--live {args.live}: {exc.strerror or exc}") from None
     try:
-        server = ViewerServer(args.game, args.host, args.port)
+        server = ViewerServer(args.game, args.host, args.port, live=live)
     except RcgError as exc:
         raise UserError(str(exc)) from None
     except OSError as exc:
         raise UserError(f"cannot serve on {args.host}:{args.port}: {exc.strerror or exc}") from None
-    print(f"replaying {server.game} at {server.url}  (Ctrl-C to stop)", flush=True)
+    what = f"following {args.live}" if live is not None else f"replaying {server.game}"
+    print(f"{what} at {server.url}  (Ctrl-C to stop)", flush=True)
     if not args.no_browser:
         import webbrowser
 
@@ -247,4 +266,6 @@ def cmd_view(args: argparse.Namespace) -> int:
         pass
     finally:
         server.server_close()
+        if live is not None:
+            live.stop()
     return 0

@@ -2,7 +2,10 @@
 
 The page is the static files in :data:`domains.soccer.viewer.PAGE_DIR`; the game is served
 at ``/game/NAME`` and the page is opened as ``/?rcg=/game/NAME``, so the same page also
-works from disk with a file picker.  Nothing but those files is served.
+works from disk with a file picker.  A live game (``live``: anything with a ``text()``
+that returns the game so far, e.g. :class:`domains.soccer.net.live.LiveFeed`) is served at
+``/game/live.rcg`` and the page opened with ``&follow=1`` fetches it every second.
+Nothing but those files is served.
 """
 
 from __future__ import annotations
@@ -12,11 +15,13 @@ import threading
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
+from typing import Any
 from urllib.parse import quote, unquote, urlsplit
 
 from domains.soccer.rcg_reader import RcgError, check_header
 from domains.soccer.viewer import PAGE_DIR
 
+LIVE_NAME = "live.rcg"
 PAGE_FILES = {"index.html": "text/html", "rcg.js": "text/javascript", "pitch.js": "text/javascript",
               "viewer.js": "text/javascript", "viewer.css": "text/css"}
 
@@ -49,8 +54,12 @@ class ViewerServer(ThreadingHTTPServer):
 
     daemon_threads = True
 
-    def __init__(self, game: str | Path, host: str = "127.0.0.1", port: int = 0) -> None:
-        self.game = check_game(game)
+    def __init__(self, game: str | Path | None, host: str = "127.0.0.1", port: int = 0,
+                 *, live: Any = None) -> None:
+        if (game is None) == (live is None):
+            raise ValueError("a viewer serves one game: a log file or a live feed")
+        self.live = live
+        self.game = check_game(game) if game is not None else Path(LIVE_NAME)
         super().__init__((host, port), _Handler)
         self._thread: threading.Thread | None = None
 
@@ -59,7 +68,8 @@ class ViewerServer(ThreadingHTTPServer):
         """The page's address with this game loaded."""
         host, port = self.server_address[:2]
         host = f"[{host}]" if ":" in str(host) else host
-        return f"http://{host}:{port}/?rcg=/game/{quote(self.game.name)}"
+        follow = "&follow=1" if self.live is not None else ""
+        return f"http://{host}:{port}/?rcg=/game/{quote(self.game.name)}{follow}"
 
     def start(self) -> ViewerServer:
         """Serve in a background thread; returns self."""
@@ -81,6 +91,8 @@ class _Handler(BaseHTTPRequestHandler):
         name = "index.html" if path == "/" else path.lstrip("/")
         if name in PAGE_FILES:
             self._send((PAGE_DIR / name).read_bytes(), PAGE_FILES[name] + "; charset=utf-8")
+        elif name == "game/" + self.server.game.name and self.server.live is not None:
+            self._send(self.server.live.text().encode("utf-8"), "application/octet-stream")
         elif name == "game/" + self.server.game.name:
             try:
                 data = self.server.game.read_bytes()

@@ -28,6 +28,8 @@
   let messagesShown = -1;
 
   window.viewerState = { ready: false, error: null, loading: false };
+  const FOLLOW_MS = 1000;
+  let following = false;  // a live game, fetched again and again
 
   // --- loading -------------------------------------------------------------------------------
 
@@ -38,19 +40,26 @@
     window.viewerState = { ...window.viewerState, ready: Boolean(game), error: text, loading: false };
   }
 
-  function load(text, name) {
+  // live: a refreshed game keeps the frame shown, or stays at the end if it was there
+  function load(text, name, live = false) {
     let g;
     try {
       g = parse(text, name);
     } catch (exc) {
-      showError(exc.message);
+      if (!live) showError(exc.message);  // a live game may have no frame yet
       return false;
     }
+    const atEnd = !game || frame >= game.frames - 1;
+    const keep = live && game;
     game = g;
     pitch.setGoalWidth(Number(g.serverParams.goal_width) || 14.02);
-    frame = 0;
-    selected = -1;
-    pause();
+    if (live) {
+      frame = atEnd ? g.frames - 1 : Math.min(frame, g.frames - 1);
+    } else {
+      frame = 0;
+      pause();
+    }
+    if (!keep) selected = -1;
     $("error").textContent = "";
     $("drop").classList.remove("shown");
     $("file-name").textContent = name;
@@ -93,6 +102,22 @@
       return false;
     } finally {
       window.viewerState.loading = false;
+    }
+  }
+
+  // A live game (mpades soccer view --live): fetched again every second while the page is open.
+  async function followUrl(url) {
+    const name = decodeURIComponent(url.split("/").pop() || url);
+    following = true;
+    window.viewerState.following = true;
+    for (;;) {
+      try {
+        const response = await fetch(url, { cache: "no-store" });
+        if (response.ok) load(await response.text(), name, true);
+      } catch (exc) {
+        // the viewer's server is gone: keep what is shown
+      }
+      await new Promise((resolve) => setTimeout(resolve, FOLLOW_MS));
     }
   }
 
@@ -232,7 +257,7 @@
       ready: true, error: null, loading: false, file: g.name, version: g.version,
       frames: g.frames, frame: k, cycle, stoppage: k - first, firstCycle: g.time[0], lastCycle: g.time[g.frames - 1],
       playMode: mode, teams: [team.left, team.right], score: [team.scoreL, team.scoreR], penalties: team.penalties,
-      playing, speed, options: { ...options }, selected,
+      playing, speed, options: { ...options }, selected, following,
       ball: { x: g.ball[4 * k], y: g.ball[4 * k + 1], vx: g.ball[4 * k + 2], vy: g.ball[4 * k + 3] },
       players,
       messages: g.messages.slice(0, shown).filter((m) => !m.text.startsWith("(team_graphic")).map((m) => ({ ...m })),
@@ -427,6 +452,9 @@
   window.viewer = { load, loadBytes, loadUrl, loadFile, seekFrame, seekCycle, step, play, pause, toggle, setSpeed,
     setOption, select, fieldToCanvas: pitch.fieldToCanvas, colors: { ...COLORS } };
 
-  const url = new URLSearchParams(location.search).get("rcg");
-  if (url) loadUrl(url); else drop.classList.add("shown");
+  const query = new URLSearchParams(location.search);
+  const url = query.get("rcg");
+  if (url && query.get("follow")) followUrl(url);
+  else if (url) loadUrl(url);
+  else drop.classList.add("shown");
 })();
