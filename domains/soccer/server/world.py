@@ -132,7 +132,7 @@ class SoccerWorld(WorldModel):
         self._scripted: dict[tuple[str, int], int] = {}
         self._pending: dict[str, list[Any]] = {}
         self._over = False
-        self._early_log: list[tuple[str, int, str]] = []
+        self._early_log: list[tuple[str, int, str]] | None = []
         self._steps = 0
         self._before_kick_off_steps = 0
         self.late_or_refused = 0
@@ -198,9 +198,9 @@ class SoccerWorld(WorldModel):
         if ex["log_dir"] is not None:
             st.open_logs(ex["log_dir"])
             if st.rcl is not None:
-                for team, unum, text in self._early_log:
+                for team, unum, text in self._early_log or ():
                     st.rcl.player(st.state, team, unum, text)
-        self._early_log.clear()
+        self._early_log = None  # from now on the logs are open, or there are none
         self._collect()
         ctx.sense_at(0, list(self._pending))
         ctx.schedule(self.cycle_ticks, "step")
@@ -231,11 +231,8 @@ class SoccerWorld(WorldModel):
         else:
             key = st.connect_player(team, goalie=goalie, version=version)
             client = st.players[key]
-            init = f"(init {team} (version {version:g}){' (goalie)' if goalie else ''})"
-            if st.rcl is not None:
-                st.rcl.player(st.state, team, key % 11 + 1, init)
-            else:  # connected at set-up, before the logs are open
-                self._early_log.append((team, key % 11 + 1, init))
+            self._log_received(team, key % 11 + 1,
+                               f"(init {team} (version {version:g}){' (goalie)' if goalie else ''})")
         self._clients[slot] = (kind, key)
         msgs, client.outbox = client.outbox, []
         return key, msgs
@@ -247,10 +244,19 @@ class SoccerWorld(WorldModel):
         i = st.reconnect_player(team, unum)
         slot = next(name for name, key in self._clients.items() if key == ("player", i))
         client = st.players[i]
-        if st.rcl is not None:
-            st.rcl.player(st.state, team, unum, f"(reconnect {team} {unum})")
+        self._log_received(team, unum, f"(reconnect {team} {unum})")
         msgs, client.outbox = client.outbox, []
         return slot, msgs
+
+    def _log_received(self, team: str, unum: int, text: str) -> None:
+        """``Recv TEAM_UNUM: TEXT`` in the text log, kept until the log is open if it is not
+        yet (clients connect at set-up, before the logs are opened)."""
+        st = self.stadium
+        assert st is not None
+        if st.rcl is not None:
+            st.rcl.player(st.state, team, unum, text)
+        elif self._early_log is not None:
+            self._early_log.append((team, unum, text))
 
     def remote_note(self, slot: str, what: str, reason: str) -> None:
         """Write ``WHAT TEAM_UNUM: REASON`` in the text log for a remote player (``Lost``

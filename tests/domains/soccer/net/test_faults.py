@@ -143,11 +143,11 @@ def test_init_port_errors_and_reconnect(tmp_path: Path) -> None:
                                            "(init remote (version 5))", b"x" * 9000)]
         raw.sock.sendto(udp.encode("(dash 10)"), ("127.0.0.1", port[0]))  # a client, on 6000
         seen["only_init"] = None
-        while (text := raw.recv()) is not None:
-            if text.startswith("(error only_init"):
+        while seen["only_init"] is None and (text := raw.recv()) is not None:
+            if text.startswith("(error only_init"):  # from the init port, any time
                 seen["only_init"] = text
             if text == "(think)":
-                break
+                raw.send("(done)")
         # a new socket takes the player over before kick-off
         new = RawPlayer(port[0])
         new.init = f"(reconnect remote {u})"
