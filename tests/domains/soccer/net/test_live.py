@@ -35,31 +35,35 @@ def test_the_live_feed_is_the_game_so_far_as_a_game_log(tmp_path: Path) -> None:
 def test_the_page_follows_a_live_game(tmp_path: Path) -> None:
     from tests.domains.soccer.viewer.browser import chromium
 
-    feeds: list[LiveFeed] = []
     seen: list[dict] = []
+    with chromium() as page:
+        parts: dict = {}
 
-    def follow(gw) -> None:
-        feed = LiveFeed("127.0.0.1", gw.ports[0]).start()
-        feeds.append(feed)
-        viewer = ViewerServer(None, live=feed).start()
-        try:
-            with chromium() as page:
-                page.get(viewer.url)
-                while not feed.over:
-                    time.sleep(0.3)
-                    seen.append(page.execute_script("return window.viewerState;"))
-                time.sleep(1.5)  # one more fetch after the end
+        def clients(gw) -> list:
+            # the page is open before the clients connect: it sees the game from its start
+            parts["feed"] = feed = LiveFeed("127.0.0.1", gw.ports[0]).start()
+            parts["viewer"] = viewer = ViewerServer(None, live=feed).start()
+            page.get(viewer.url)
+            return [client_process(gw.ports[0], team="statues")]
+
+        def watch(gw) -> None:
+            feed = parts["feed"]
+            while not feed.over:
+                time.sleep(0.3)
                 seen.append(page.execute_script("return window.viewerState;"))
-        finally:
-            viewer.stop()
+            time.sleep(1.5)  # one more fetch after the end
+            seen.append(page.execute_script("return window.viewerState;"))
 
-    summary, _ = play_served(
-        tmp_path, left="statues", half_time=4, mode="realtime", during=follow,
-        world={"kick_off_wait": 10},
-        clients=lambda gw: [client_process(gw.ports[0], team="statues")])
+        try:
+            summary, _ = play_served(
+                tmp_path, left="statues", half_time=3, mode="realtime", during=watch,
+                world={"kick_off_wait": 10}, clients=clients)
+        finally:
+            parts["viewer"].stop()
+            parts["feed"].stop()
     ready = [s for s in seen if s.get("ready")]
     assert ready and all(s["following"] for s in ready)
     frames = [s["frames"] for s in ready]
     assert frames == sorted(frames) and len(set(frames)) >= 3  # it grew while the game ran
     assert all(s["frame"] == s["frames"] - 1 for s in ready)  # and showed the newest frame
-    assert ready[-1]["lastCycle"] == summary["metrics"]["cycles"] == 40
+    assert ready[-1]["lastCycle"] == summary["metrics"]["cycles"] == 30

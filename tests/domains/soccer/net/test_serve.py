@@ -131,8 +131,8 @@ def test_a_remote_online_coach_on_its_port_is_heard_by_its_players(tmp_path: Pat
                 if text == "(think)":
                     raw.send("(done)")
 
-        def coach() -> None:
-            wait_for(lambda: len(gw.remotes) >= 11)
+        def coach() -> None:  # at set-up, once its team exists: before kick-off
+            wait_for(lambda: len(gw.remotes) >= 1)
             s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
             s.settimeout(5)
             s.sendto(udp.encode("(init remote (version 19))"), ("127.0.0.1", gw.ports[2]))
