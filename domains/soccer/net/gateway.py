@@ -144,6 +144,15 @@ class Gateway(InitPorts):
         self.stats = GatewayStats()
         self._sel = selectors.DefaultSelector()
         self._init_socks: list[socket.socket] = []
+        self.world: SoccerWorld | None = None
+        self._states: dict[str, AgentState] = {}
+        self._free: dict[str, list[str]] = {"player": [], "coach": []}
+        self.remotes: dict[str, Remote] = {}
+        self._by_addr: dict[tuple[str, int], Remote] = {}
+        self.monitors: list[Monitor] = []
+        self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
+        self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
+        self._closing = False  # the game is over
         try:
             for port, handler in zip(ports, (self._on_player_port, self._on_trainer_port,
                                              self._on_coach_port), strict=True):
@@ -155,15 +164,6 @@ class Gateway(InitPorts):
             raise
         #: the bound (player, trainer, online coach) ports
         self.ports = tuple(s.getsockname()[1] for s in self._init_socks)
-        self.world: SoccerWorld | None = None
-        self._states: dict[str, AgentState] = {}
-        self._free: dict[str, list[str]] = {"player": [], "coach": []}
-        self.remotes: dict[str, Remote] = {}
-        self._by_addr: dict[tuple[str, int], Remote] = {}
-        self.monitors: list[Monitor] = []
-        self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
-        self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
-        self._closing = False  # the game is over
 
     # ---- the kernel's host --------------------------------------------------------------------
 

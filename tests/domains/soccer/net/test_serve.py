@@ -189,3 +189,22 @@ def test_the_cpu_meter_hook_charges_a_remote_players_think_time(tmp_path: Path) 
     assert think["r4"]["max_ticks"] == 0
     # r3 thinks 15 ticks a cycle: it starts a cycle every other step, the others every step
     assert think["r3"]["cycles"] < 0.6 * think["r4"]["cycles"]
+
+
+def test_serve_refuses_a_taken_port_in_one_line(tmp_path: Path, capsys) -> None:
+    import socket
+
+    from mpades.cli import main
+
+    taken = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    taken.bind(("127.0.0.1", 0))
+    port = taken.getsockname()[1]
+    try:
+        code = main(["soccer", "serve", "--left", "base", "--port", str(port),
+                     "--out", str(tmp_path / "out")])
+    finally:
+        taken.close()
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert err.startswith("mpades soccer: error: cannot bind 127.0.0.1 ports (") and "\n" not in err
+    assert not (tmp_path / "out").exists()
