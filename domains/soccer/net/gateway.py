@@ -115,6 +115,7 @@ class GatewayStats:
     lost: int = 0
     refused_inits: int = 0
     monitors: int = 0
+    internal_errors: int = 0
 
 
 class Gateway(InitPorts):
@@ -300,7 +301,12 @@ class Gateway(InitPorts):
                 if got is None:
                     break
                 self.stats.datagrams_in += 1
-                key.data(sock, *got)
+                try:
+                    key.data(sock, *got)
+                except Exception as exc:  # a bug here must not stop the game: say it, go on
+                    self.stats.internal_errors += 1
+                    self.log(f"error handling a datagram from {got[1][0]}:{got[1][1]}: "
+                             f"{type(exc).__name__}: {exc}")
 
     def _send(self, r: Remote, text: str) -> None:
         try:

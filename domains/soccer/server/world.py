@@ -133,6 +133,7 @@ class SoccerWorld(WorldModel):
         self._pending: dict[str, list[Any]] = {}
         self._over = False
         self._early_log: list[tuple[str, int, str]] | None = []
+        self._remote: frozenset[str] = frozenset()  # the agent slots of remote clients
         self._steps = 0
         self._before_kick_off_steps = 0
         self.late_or_refused = 0
@@ -156,6 +157,7 @@ class SoccerWorld(WorldModel):
             for team, unum in players_named(self._script):
                 self._scripted[(team, unum)] = st.connect_player(team, unum=unum, silent=True)
         remote = [info.name for info in ctx.agents if info.params.get("remote")]
+        self._remote = frozenset(remote)
         if remote and self.gateway is None:
             raise ConfigError(f"agent {remote[0]!r}: a remote client's slot needs a network "
                               "server (mpades soccer serve)")
@@ -238,11 +240,18 @@ class SoccerWorld(WorldModel):
         return key, msgs
 
     def reconnect_remote(self, team: str, unum: int) -> tuple[str, list[str]]:
-        """``(reconnect TEAM UNUM)``: the slot of that player and what it is sent at once."""
+        """``(reconnect TEAM UNUM)``: the slot of that player and what it is sent at once.
+        Only a remote client's player can be taken over (``no_such_team_or_player`` for
+        one of our in-process players, as for a player that is not there)."""
         st = self.stadium
         assert st is not None
+        remote = {key: name for name, key in self._clients.items() if name in self._remote}
+        names = st.state.team_names
+        k = 0 if team == names[0] else 1 if team == names[1] else -1
+        if k >= 0 and 1 <= unum <= 11 and ("player", k * 11 + unum - 1) not in remote:
+            raise ConnectError("(error no_such_team_or_player)")
         i = st.reconnect_player(team, unum)
-        slot = next(name for name, key in self._clients.items() if key == ("player", i))
+        slot = remote[("player", i)]
         client = st.players[i]
         self._log_received(team, unum, f"(reconnect {team} {unum})")
         msgs, client.outbox = client.outbox, []

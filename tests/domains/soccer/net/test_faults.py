@@ -140,7 +140,8 @@ def test_init_port_errors_and_reconnect(tmp_path: Path) -> None:
         u = seen["unum"] = _unum(reply)
         seen["errors"] = [ask(t) for t in ("(init bad!name)", "(init )", "(move 1 2)",
                                            "(init third (version 19))",
-                                           "(init remote (version 5))", b"x" * 9000)]
+                                           "(init remote (version 5))", b"x" * 9000,
+                                           "(reconnect chasers 3)", "(reconnect remote 12)")]
         raw.sock.sendto(udp.encode("(dash 10)"), ("127.0.0.1", port[0]))  # a client, on 6000
         seen["only_init"] = None
         while seen["only_init"] is None and (text := raw.recv()) is not None:
@@ -168,13 +169,16 @@ def test_init_port_errors_and_reconnect(tmp_path: Path) -> None:
 
     # chasers kick off, so the game gets to play_on
     summary, _ = play_served(tmp_path, left="chasers", half_time=10, clients=clients,
-                             world={"kick_off_wait": 20})
+                             world={"kick_off_wait": 60})
     assert summary["metrics"]["cycles"] == 100
+    assert summary["metrics"]["net"]["internal_errors"] == 0
     assert seen["errors"] == [
         "(error illegal_teamname_or_too_long_teamname)", "(error illegal_teamname)",
         "(error unknown_command)", "(error no_more_team)",
         "(error no_more_player_or_goalie_or_illegal_client_version)",
-        "(error illegal_command_form)"]
+        "(error illegal_command_form)",
+        "(error no_such_team_or_player)",  # ours, in-process: not to be taken over
+        "(error no_such_team_or_player)"]
     assert seen["only_init"] == "(error only_init_allowed_on_init_port)"
     assert seen["reconnect"] == "(reconnect r before_kick_off)"
     assert seen["during_play"] == "(error cannot_reconnect_while_playon)"
