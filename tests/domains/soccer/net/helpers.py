@@ -24,7 +24,7 @@ def client_process(port: int, team: str = "base", name: str = "remote", players:
                    seed: int = 0) -> subprocess.Popen:
     """``mpades soccer client TEAM`` as its own process."""
     cmd = [sys.executable, "-m", "mpades.cli", "soccer", "client", team, "--name", name,
-           "--port", str(port), "--players", str(players), "--seed", str(seed), "--timeout", "20"]
+           "--port", str(port), "--players", str(players), "--seed", str(seed), "--timeout", "60"]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONHASHSEED": "0"})
 
@@ -36,7 +36,9 @@ def play_served(out: Path, *, left: str = "base", half_time: int = 10,
     """Serve ``left`` in-process against remote clients (started by ``clients(gateway)``
     once the ports are bound); ``during`` runs in a thread while the game plays.
     Returns the summary and what ``clients`` returned (processes are waited for)."""
-    gw = Gateway("127.0.0.1", (0, 0, 0), connect_timeout_s=30, **gateway)
+    # generous: a loaded machine must not make a client miss a cycle (that changes the game)
+    gateway = {"connect_timeout_s": 120.0, "done_timeout_s": 30.0, **gateway}
+    gw = Gateway("127.0.0.1", (0, 0, 0), **gateway)
     config = serve_config(left, None, mode=gw.mode,
                           world={**SHORT, "half_time": half_time, "log_dir": str(out),
                                  **(world or {})})

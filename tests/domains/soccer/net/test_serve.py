@@ -177,7 +177,7 @@ def test_the_cpu_meter_hook_charges_a_remote_players_think_time(tmp_path: Path) 
         readings[slot] = readings.get(slot, 0) + (150_000_000 if slot == "r3" else 0)
         return readings[slot]
 
-    gw = Gateway("127.0.0.1", (0, 0, 0), cpu_meter=meter)
+    gw = Gateway("127.0.0.1", (0, 0, 0), cpu_meter=meter, done_timeout_s=30.0)
     config = serve_config("statues", None, world={**SHORT, "half_time": 2, "kick_off_wait": 5,
                                                   "log_dir": str(tmp_path)},
                           remote_think={"mode": "measured"})
