@@ -1,8 +1,9 @@
 """The ``amdp`` online coach (study S2 in soccer) and ``mpades soccer advise``.
 
 :class:`AmdpCoach` learns the soccer abstract MDP (:mod:`coach.amdp.soccer`) before the
-game from stored logs (``logs``: paths or glob patterns of .rcg files) and during the game
-from what its ``see_global`` has shown it so far; every ``relearn`` cycles it solves again
+game from stored logs (``logs``: paths or glob patterns of .rcg files; ``corpus``: learning
+games played on demand and cached, :mod:`coach.soccer_corpus`) and, unless ``online`` is
+false, during the game from what its ``see_global`` has shown it so far; every ``relearn`` cycles it solves again
 and sends the advice (:mod:`coach.amdp.soccer_clang`) that changed: new or changed rules
 defined and turned on, rules no longer advised turned off, the most valuable first.  It
 sends one message at a time and lets the server's channel pace it: a message refused
@@ -26,6 +27,7 @@ import numpy as np
 
 from coach.amdp.soccer import SoccerAbstraction, SoccerLearner, count_game
 from coach.amdp.soccer_clang import check_messages, limits_from_params, pack_messages, rules
+from coach.soccer_corpus import Corpus, corpus_logs
 from domains.soccer.clang.channel import ChannelLimits
 from mpades.agent import Agent, AgentSetup, ThinkContext
 
@@ -45,9 +47,12 @@ class AmdpCoach(Agent):
     def __init__(self, team: str | None = None, logs: str | Sequence[str] = (),
                  log_team: str | None = None, columns: int = 6, rows: int = 3,
                  gamma: float = 0.95, relearn: int = 300, min_gain: float = 0.0,
-                 max_rules: int | None = None, **params: Any) -> None:
+                 max_rules: int | None = None, corpus: dict[str, Any] | None = None,
+                 online: bool = True, **params: Any) -> None:
         self.team = team
         self.log_paths = _log_paths(logs)
+        self.corpus = Corpus(**corpus) if corpus is not None else None
+        self.online = bool(online)
         self.log_team = log_team
         self.learner = SoccerLearner(SoccerAbstraction(columns=columns, rows=rows), gamma=gamma)
         self.relearn, self.min_gain, self.max_rules = int(relearn), float(min_gain), max_rules
@@ -62,13 +67,17 @@ class AmdpCoach(Agent):
         self.last_learn: int | None = None
         self.sent_rules: dict[str, str] = {}  # rule id -> its definerule token, as said
         self.defined: set[int] = set()
-        self.stats = {"accepted": 0, "refused": 0, "relearned": 0, "observed": 0}
+        self.stats = {"accepted": 0, "refused": 0, "relearned": 0, "observed": 0, "rules": 0,
+                      "games": 0}
 
     def setup(self, ctx: AgentSetup) -> None:
         super().setup(ctx)
         from domains.soccer.rcg_reader import read_rcg_tracks
 
-        for path in self.log_paths:
+        paths = list(self.log_paths)
+        if self.corpus is not None:
+            paths += corpus_logs(self.corpus)
+        for path in paths:
             tracks = read_rcg_tracks(path)
             name = self.log_team or self.team
             self.learner.add_tracks(tracks, name if name in tracks.teams else None)
@@ -119,7 +128,7 @@ class AmdpCoach(Agent):
 
     def _advise(self) -> None:
         a = self.learner.abstraction
-        extra = count_game(a, self._observed_states()) if self.rows else None
+        extra = count_game(a, self._observed_states()) if self.rows and self.online else None
         model = self.learner.model(extra)
         chosen = [r for r in rules(model) if r.gain > self.min_gain][:self.max_rules]
         wanted = {r.rule_id: r.definerule for r in chosen}
@@ -129,6 +138,8 @@ class AmdpCoach(Agent):
         self.sent_rules = {k: v for k, v in {**self.sent_rules, **wanted}.items()
                            if k not in dropped}
         self.stats["relearned"] += 1
+        self.stats["rules"] = len(self.sent_rules)
+        self.stats["games"] = self.learner.games
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
         from domains.soccer.protocol.parse import ParseError, parse
@@ -154,7 +165,7 @@ class AmdpCoach(Agent):
         if not self.eye_sent:
             ctx.act("(eye on)")
             self.eye_sent = True
-        if self.last_learn is None or now - self.last_learn >= self.relearn:
+        if self.last_learn is None or (self.online and now - self.last_learn >= self.relearn):
             if self.last_learn is None or self.play_mode == "play_on":
                 self._advise()
                 self.last_learn = now
@@ -174,6 +185,7 @@ def register_advise(ssub: argparse._SubParsersAction) -> None:
                    "rcssserver's, plain or gzipped)")
     p.add_argument("--team", help="the team to advise (default: each game's left team)")
     p.add_argument("--out", help="write the messages to FILE instead of printing them")
+    p.add_argument("--png", help="also draw the advice on the field (region arrows) to FILE")
     p.add_argument("--columns", type=int, default=6, help="grid columns (default 6)")
     p.add_argument("--rows", type=int, default=3, help="grid rows (default 3)")
     p.add_argument("--gamma", type=float, default=0.95, help="discount (default 0.95)")
@@ -199,6 +211,10 @@ def cmd_advise(args: argparse.Namespace) -> int:
     chosen = [r for r in rules(model) if r.gain > args.min_gain]
     messages = pack_messages(model.abstraction, chosen, limits)
     check_messages(messages, limits)
+    if args.png:
+        from coach.amdp.soccer_figure import render_advice
+
+        render_advice(model, args.png, advice=chosen)
     text = "".join(m + "\n" for m in messages)
     if args.out:
         Path(args.out).write_text(text)

@@ -57,6 +57,39 @@ def register(sub: argparse._SubParsersAction) -> None:
 def _study_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("study", help="study file (TOML) or the name of a bundled study")
     p.add_argument("--quick", action="store_true", help="the study's small [quick] variant")
+    p.add_argument("--seeds", type=int, metavar="N",
+                   help="run seeds 0..N-1 instead of the study's (give the same to report)")
+    p.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                   help="override a value of the base config, e.g. world.half_time=50 (a TOML "
+                   "value; give the same to report)")
+
+
+def _rescaled(study: Any, args: argparse.Namespace) -> Any:
+    """``study`` with ``--seeds`` and ``--set`` applied (run keys follow the configs)."""
+    import tomllib
+
+    from experiments.overrides import OverrideError, apply_overrides
+
+    update: dict[str, Any] = {}
+    if getattr(args, "seeds", None) is not None:
+        if args.seeds < 1:
+            raise UserError(f"--seeds must be >= 1, got {args.seeds}")
+        update["seeds"] = args.seeds
+    sets: dict[str, Any] = {}
+    for item in getattr(args, "set", None) or []:
+        path, eq, text = item.partition("=")
+        if not eq or not path.strip():
+            raise UserError(f"--set {item!r}: expected PATH=VALUE")
+        try:
+            sets[path.strip()] = tomllib.loads(f"v = {text}")["v"]
+        except tomllib.TOMLDecodeError:
+            sets[path.strip()] = text  # a bare word is a string
+    if sets:
+        try:
+            update["base"] = apply_overrides(study.base, sets)
+        except OverrideError as exc:
+            raise UserError(f"--set: {exc}") from None
+    return study.model_copy(update=update) if update else study
 
 
 #: ``report --check`` exit code when no claim fails but one is inconclusive.
@@ -70,8 +103,8 @@ def _plan(args: argparse.Namespace, quick: bool | None = None) -> Any:
 
     source = str(resolve_study_path(args.study))
     try:
-        return expand(load_study(source), quick=args.quick if quick is None else quick,
-                      source=source)
+        return expand(_rescaled(load_study(source), args),
+                      quick=args.quick if quick is None else quick, source=source)
     except (StudyError, ConfigError) as exc:
         raise UserError(str(exc)) from None
 

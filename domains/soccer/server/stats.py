@@ -87,6 +87,7 @@ class GameStats:
         out: dict[str, Any] = {
             "score_l": int(s.score[0]),
             "score_r": int(s.score[1]),
+            "goal_diff_l": int(s.score[0] - s.score[1]),  # the left team's goal difference
             "possession_l": round(c["possession_cycles_l"] / total, 4) if total else 0.0,
             "possession_r": round(c["possession_cycles_r"] / total, 4) if total else 0.0,
         }

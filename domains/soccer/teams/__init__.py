@@ -21,6 +21,7 @@ TEAMS: dict[str, str] = {
     "chasers": "domains.soccer.teams.chasers:team",
     "base": "domains.soccer.teams.base:team",
     "advised": "domains.soccer.teams.advised:team",
+    "utility": "domains.soccer.teams.utility:team",
     "short_pass": "domains.soccer.teams.opponents:short_pass",
     "long_ball": "domains.soccer.teams.opponents:long_ball",
     "dribblers": "domains.soccer.teams.opponents:dribblers",

@@ -25,7 +25,8 @@ from its sensations through :class:`~domains.soccer.player.world.WorldModel`:
 
 Decisions are candidate :class:`~domains.soccer.teams.base_decide.Action`\\ s;
 :meth:`BasePlayer.advise` may replace the chosen one (the hook a team
-following CLang advice overrides).
+following CLang advice overrides), and :meth:`BasePlayer.ball_candidates` makes the
+on-ball ones (the hook a team that decides otherwise overrides).
 """
 
 from __future__ import annotations
@@ -80,6 +81,11 @@ class BasePlayer(PlayerAgent):
         """The action to execute given the scored ``candidates`` and the ``chosen`` best;
         the base team keeps its choice.  A rule layer overrides this."""
         return chosen
+
+    def ball_candidates(self, wm: WorldModel) -> list[Action]:
+        """The scored options of the player with the ball (the base team's rules); a team
+        with another decision structure overrides this."""
+        return on_ball_candidates(wm, self.style)
 
     # ---- each cycle ------------------------------------------------------------------------------------
 
@@ -275,7 +281,7 @@ class BasePlayer(PlayerAgent):
             self._follow_set_play(wm, cmds)
             return
         if wm.kickable() and wm.step >= self.keep_off_until:
-            candidates = on_ball_candidates(wm, self.style)
+            candidates = self.ball_candidates(wm)
         else:
             candidates = off_ball_candidates(wm, self.style, self._home(wm))
             if wm.step < self.keep_off_until:
@@ -314,8 +320,7 @@ class BasePlayer(PlayerAgent):
             self.execute(wm, cmds, Action("catch", b.x, b.y, score=10.0))
             return
         if wm.kickable():
-            candidates = [a for a in on_ball_candidates(wm, self.style)
-                          if a.kind in ("pass", "clear")]
+            candidates = [a for a in self.ball_candidates(wm) if a.kind in ("pass", "clear")]
             self.execute(wm, cmds, self.advise(wm, candidates, choose(candidates)))
             return
         cycles, x, y = skills.intercept_point(wm)

@@ -17,14 +17,19 @@ At the other side's set plays they keep to that movement for the first
 :data:`FOLLOW` cycles after the kick (``set_play_follow``), so a coach watching
 the set play sees it.  A factory takes the same options as
 :func:`domains.soccer.teams.base.team`; any style value given overrides the
-team's own.
+team's own.  In a run config (a study's TOML) a player names its style instead:
+``type = "domains.soccer.teams.opponents:StyledPlayer"``, ``params.style = "long_ball"``
+(:class:`StyledPlayer`).
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
+
+from pydantic import model_validator
 
 from domains.soccer.teams import base
+from domains.soccer.teams.base_style import BaseStyle
 
 #: cycles after their set-play kick the players keep to their set-play defence (S3's window)
 FOLLOW = 15
@@ -62,3 +67,26 @@ short_pass = _styled("short_pass")
 long_ball = _styled("long_ball")
 dribblers = _styled("dribblers")
 pressing = _styled("pressing")
+
+
+class StyledParams(BaseStyle):
+    """A base player's parameters with ``style``: one of :data:`STYLES` (its values are the
+    defaults; any value given overrides the style's own)."""
+
+    style: Literal["short_pass", "long_ball", "dribblers", "pressing"] = "short_pass"
+
+    @model_validator(mode="before")
+    @classmethod
+    def _style_first(cls, data: Any) -> Any:
+        if isinstance(data, dict) and data.get("style", "short_pass") in STYLES:
+            return {**STYLES[data.get("style", "short_pass")], **data}
+        return data
+
+
+class StyledPlayer(base.BasePlayer):
+    """A player of the opponent team named by ``params.style``."""
+
+    Params = StyledParams
+
+    def __init__(self, style: str = "short_pass", **params: Any) -> None:
+        super().__init__(**{**STYLES[style], **params})
