@@ -11,7 +11,8 @@ because its type's window allowance is used up is sent again in the next window.
 
 ``mpades soccer advise LOG.rcg [LOG.rcg ...] [--team NAME] [--out FILE]`` prints, one per
 line, the CLang messages this coach would send after learning from those logs, each parsed
-and pushed through the coach channel's accept logic first.
+and pushed through the coach channel's accept logic first -- the channel as the first log's
+header describes it (its ``clang_*`` server parameters).
 """
 
 from __future__ import annotations
@@ -26,9 +27,9 @@ from typing import Any
 import numpy as np
 
 from coach.amdp.soccer import SoccerAbstraction, SoccerLearner, count_game
-from coach.amdp.soccer_clang import check_messages, limits_from_params, pack_messages, rules
+from coach.amdp.soccer_clang import check_messages, pack_messages, rules
 from coach.soccer_corpus import Corpus, corpus_logs
-from domains.soccer.clang.channel import ChannelLimits
+from domains.soccer.clang.channel import ChannelLimits, limits_from_params
 from mpades.agent import Agent, AgentSetup, ThinkContext
 
 
@@ -202,12 +203,16 @@ def cmd_advise(args: argparse.Namespace) -> int:
     try:
         learner = SoccerLearner(SoccerAbstraction(columns=args.columns, rows=args.rows),
                                 gamma=args.gamma)
+        limits: ChannelLimits | None = None
         for path in args.logs:
-            learner.add_tracks(read_rcg_tracks(path), args.team)
+            tracks = read_rcg_tracks(path)
+            learner.add_tracks(tracks, args.team)
+            if limits is None:  # the channel of the first game's server
+                limits = limits_from_params(tracks.server_params)
         model = learner.model()
     except (RcgError, ValueError) as exc:
         raise UserError(str(exc)) from None
-    limits = ChannelLimits()
+    assert limits is not None
     chosen = [r for r in rules(model) if r.gain > args.min_gain]
     messages = pack_messages(model.abstraction, chosen, limits)
     check_messages(messages, limits)

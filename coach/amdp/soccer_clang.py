@@ -24,7 +24,7 @@ message with the CLang parser and insists the channel accepts it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -200,20 +200,5 @@ def check_messages(messages: Sequence[str], limits: ChannelLimits | None = None)
     return schedule(messages, limits)
 
 
-def limits_from_params(params: Mapping[str, object]) -> ChannelLimits:
-    """The channel's limits from server parameters by their names (an rcg header's
-    ``server_param``, or the coach's ``(server_param ...)``); missing ones keep defaults."""
-    names = {"clang_win_size": "window", "clang_mess_delay": "delay",
-             "clang_mess_per_cycle": "per_cycle"}
-    values: dict[str, object] = {field: params[name] for name, field in names.items()
-                                 if name in params}
-    per_window = {kind: params[f"clang_{key}_win"] for kind, key in
-                  (("define", "define"), ("rule", "rule"), ("delete", "del"), ("info", "info"),
-                   ("advice", "advice"), ("meta", "meta")) if f"clang_{key}_win" in params}
-    if per_window:
-        values["per_window"] = {**ChannelLimits().per_window, **per_window}
-    return ChannelLimits(**values)  # type: ignore[arg-type]
-
-
-__all__ = ["Rule", "Sent", "advice_messages", "pack_messages", "check_messages", "definer", "limits_from_params",
+__all__ = ["Rule", "Sent", "advice_messages", "pack_messages", "check_messages", "definer",
            "rule_id", "rules", "schedule"]

@@ -33,7 +33,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--left", required=True, help="left team (statues, chasers, or module:function)")
     m.add_argument("--right", required=True, help="right team")
     m.add_argument("--coach", action="append", default=[], metavar="NAME",
-                   help="online coach for the left team (NAME), or SIDE=NAME (l=NAME, r=NAME)")
+                   help="online coach for the left team (NAME), or SIDE=NAME (l=NAME, r=NAME), "
+                   "with its params as :KEY=VALUE (l=amdp:logs=runs/*.rcg:gamma=0.9)")
     m.add_argument("--advice", action="append", default=[], metavar="FILE",
                    help="CLang the left team's online coach says (lines 'CYCLE MESSAGE'; the "
                    "'script' coach), or SIDE=FILE")
@@ -94,12 +95,14 @@ def _run(config: dict[str, Any], out: Path) -> dict[str, Any]:
         raise UserError(str(exc)) from None
 
 
-def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str] | None = None,
+def match_config(left: str, right: str, *, seed: int = 0,
+                 coaches: dict[str, str | tuple[str, dict[str, Any]]] | None = None,
                  world: dict[str, Any] | None = None, protocol: str | None = None,
                  trace: bool = False, advice: dict[str, list[tuple[int, str]]] | None = None
                  ) -> dict[str, Any]:
-    """The run config (as a mapping) of a match between two teams; ``advice`` maps a side to
-    the ``[cycle, message]`` script its online coach says (the ``script`` coach)."""
+    """The run config (as a mapping) of a match between two teams; ``coaches`` maps a side to
+    a coach name or ``(name, params)``; ``advice`` maps a side to the ``[cycle, message]``
+    script its online coach says (the ``script`` coach)."""
     from domains.soccer.teams import coach_agent, team_agents
 
     name_l, name_r = left.rpartition(":")[2], right.rpartition(":")[2]
@@ -109,7 +112,8 @@ def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str
     agents = team_agents(left, "l", name_l, **options)
     agents += team_agents(right, "r", name_r, **options)
     for side, coach in (coaches or {}).items():
-        agents.append(coach_agent(coach, side, name_l if side == "l" else name_r))
+        name, params = (coach, {}) if isinstance(coach, str) else coach
+        agents.append(coach_agent(name, side, name_l if side == "l" else name_r, **params))
     for side, script in (advice or {}).items():
         agents.append(coach_agent("script", side, name_l if side == "l" else name_r,
                                   script=[list(item) for item in script]))
@@ -117,15 +121,28 @@ def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str
             "world": dict(world or {}), "agents": agents}
 
 
-def _coaches(specs: list[str]) -> dict[str, str]:
+def _coaches(specs: list[str]) -> dict[str, tuple[str, dict[str, Any]]]:
+    """``--coach`` values: ``[SIDE=]NAME[:KEY=VALUE...]`` (VALUE a TOML value or a word)."""
+    import tomllib
+
     out = {}
     for spec in specs:
-        side, eq, name = spec.partition("=")
-        if not eq:
-            side, name = "l", spec
-        if side not in ("l", "r") or not name:
-            raise UserError(f"--coach {spec!r}: expected NAME, l=NAME or r=NAME")
-        out[side] = name
+        side, eq, rest = spec.partition("=")
+        if not eq or side not in ("l", "r"):
+            side, rest = "l", spec
+        parts = rest.split(":")
+        name = ":".join(p for p in parts if "=" not in p)
+        params: dict[str, Any] = {}
+        for part in (p for p in parts if "=" in p):
+            key, _, text = part.partition("=")
+            try:
+                params[key] = tomllib.loads(f"v = {text}")["v"]
+            except tomllib.TOMLDecodeError:
+                params[key] = text
+        if not name or not all(params):
+            raise UserError(f"--coach {spec!r}: expected NAME, l=NAME or r=NAME, then any "
+                            ":KEY=VALUE params")
+        out[side] = (name, params)
     return out
 
 

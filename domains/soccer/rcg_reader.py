@@ -281,7 +281,8 @@ class RcgTracks:
     ``time`` (N,) cycles; ``ball`` (N, 2) and ``pos`` (N, 22, 2) positions (players ``l 1``
     .. ``l 11``, ``r 1`` .. ``r 11``); ``play_mode`` (N,) the mode in force; ``score`` (N, 2)
     left and right goals in force; ``teams`` the left and right names of the last team line
-    (``None`` before one).
+    (``None`` before one); ``server_params`` the header's ``server_param`` values (empty if
+    it has none).
     """
 
     path: str
@@ -291,6 +292,7 @@ class RcgTracks:
     play_mode: np.ndarray
     score: np.ndarray
     teams: tuple[str | None, str | None]
+    server_params: dict[str, bool | int | float | str] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(self.time.size)
@@ -431,8 +433,14 @@ def read_rcg_tracks(path: str | os.PathLike) -> RcgTracks:
                 score_marks.append(at)
         mode_at = np.searchsorted(np.array(mode_marks), show, side="right") - 1
         score_at = np.searchsorted(np.array(score_marks), show, side="right") - 1
+        params: dict[str, bool | int | float | str] = {}
+        at = raw.find(b"\n(server_param ")
+        if at >= 0:
+            end = raw.find(b"\n", at + 1)
+            params = _params(raw[at + 1:end if end >= 0 else len(raw)].decode("latin-1"),
+                             "(server_param ")
     except ValueError:
         read_rcg(p)  # raises the error with its line; a log it accepts is scanned wrongly here
         raise RcgError(f"{p}: show lines this reader's scan cannot follow") from None
     return RcgTracks(str(p), times, ball, pos, np.array(modes, dtype=object)[mode_at],
-                     np.array(scores, dtype=np.int64).reshape(-1, 2)[score_at], teams)
+                     np.array(scores, dtype=np.int64).reshape(-1, 2)[score_at], teams, params)

@@ -35,6 +35,21 @@ def test_plan_json_counts_the_runs(tmp_path: Path) -> None:
     assert quick["runs"] == 24 and quick["quick"] is True
 
 
+def test_seeds_and_set_rescale_a_study_with_their_own_run_keys() -> None:
+    full = json.loads(mpades("experiment", "plan", "bench_example", "--json").stdout)
+    small = json.loads(mpades("experiment", "plan", "bench_example", "--seeds", "2", "--set",
+                              "end_time=1500", "--json").stdout)
+    assert small["runs"] == 8 and small["seeds"] == [0, 1]
+    keys = {r["run_key"] for r in full["expanded"]}
+    assert not keys & {r["run_key"] for r in small["expanded"]}  # other configs, other rows
+    for args, needle in ((["--set", "end_time"], "--set 'end_time': expected PATH=VALUE"),
+                         (["--seeds", "0"], "--seeds must be >= 1, got 0"),
+                         (["--set", "agents[nobody].params.x=1"], "no entry named 'nobody'")):
+        proc = mpades("experiment", "plan", "bench_example", *args)
+        assert proc.returncode == 2 and needle in proc.stderr, proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1
+
+
 def test_bad_factor_paths_fail_before_anything_runs(tmp_path: Path) -> None:
     study = write_study(tmp_path, BAD)
     db = tmp_path / "r.sqlite"

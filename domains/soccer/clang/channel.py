@@ -41,7 +41,7 @@ The rules, all numbers in :class:`ChannelLimits`, follow rcssserver's
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -79,6 +79,27 @@ class ChannelLimits(BaseModel):
     freeform_wait: int = Field(default=600, ge=1)
     freeform_send: int = Field(default=20, ge=0)
 
+
+#: server parameter -> ChannelLimits field (the per-type window counts are ``clang_*_win``)
+_PARAM_FIELDS = {"clang_win_size": "window", "clang_mess_delay": "delay",
+                 "clang_mess_per_cycle": "per_cycle", "freeform_wait_period": "freeform_wait",
+                 "freeform_send_period": "freeform_send", "say_coach_cnt_max": "freeform_per_game",
+                 "say_coach_msg_size": "freeform_max_length"}
+_WINDOW_PARAMS = {"define": "clang_define_win", "rule": "clang_rule_win",
+                  "delete": "clang_del_win", "info": "clang_info_win",
+                  "advice": "clang_advice_win", "meta": "clang_meta_win"}
+
+
+def limits_from_params(params: Mapping[str, Any]) -> ChannelLimits:
+    """The channel's limits from server parameters by their names -- the server's own
+    ``ServerParams``, a coach's ``(server_param ...)``, an rcg header; missing ones keep
+    the defaults."""
+    values: dict[str, Any] = {f: params[name] for name, f in _PARAM_FIELDS.items()
+                              if name in params}
+    per_window = {kind: params[name] for kind, name in _WINDOW_PARAMS.items() if name in params}
+    if per_window:
+        values["per_window"] = {**ChannelLimits().per_window, **per_window}
+    return ChannelLimits(**values)
 
 @dataclass(frozen=True, slots=True)
 class Accepted:

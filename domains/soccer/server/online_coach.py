@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import TYPE_CHECKING, Any
 
-from domains.soccer.clang.channel import ChannelLimits
+from domains.soccer.clang.channel import ChannelLimits, limits_from_params
 from domains.soccer.params import ServerParams
 from domains.soccer.protocol import coach_commands as coach_cmd
 from domains.soccer.protocol import render
@@ -155,15 +155,4 @@ class OnlineCoachDesk:
 
 def channel_limits(params: ServerParams) -> ChannelLimits:
     """The coach channel's limits from the server parameters of the same names."""
-    return ChannelLimits(
-        window=params.clang_win_size,
-        per_window={"define": params.clang_define_win, "rule": params.clang_rule_win,
-                    "delete": params.clang_del_win, "info": params.clang_info_win,
-                    "advice": params.clang_advice_win, "meta": params.clang_meta_win},
-        delay=params.clang_mess_delay,
-        per_cycle=params.clang_mess_per_cycle,
-        freeform_wait=params.freeform_wait_period,
-        freeform_send=params.freeform_send_period,
-        freeform_per_game=params.say_coach_cnt_max,
-        freeform_max_length=params.say_coach_msg_size,
-    )
+    return limits_from_params(params.model_dump())

@@ -171,6 +171,8 @@ def test_tracks_equal_the_strict_reader_and_bad_logs_name_the_line(tmp_path, kno
     assert np.array_equal(tracks.ball, arrays["ball"][:, :2])
     assert list(tracks.play_mode) == list(arrays["play_mode"])
     assert tracks.teams == ("ours", "them")
+    # the header's server parameters: the advise command takes the channel's limits from them
+    assert tracks.server_params == log.server_params and "clang_win_size" in log.server_params
     text = path.read_text()
     cut = tmp_path / "cut.rcg"
     cut.write_text(text[: len(text) // 2])
@@ -199,8 +201,11 @@ def test_advise_command_prints_checked_messages_and_one_line_errors(tmp_path, kn
     assert lines and all(parse(line) for line in lines)
     check_messages(lines)
     out = tmp_path / "advice.clang"
-    r = _mpades("soccer", "advise", str(known_logs[0]), "--team", "ours", "--out", str(out))
+    png = tmp_path / "advice.png"
+    r = _mpades("soccer", "advise", str(known_logs[0]), "--team", "ours", "--out", str(out),
+                "--png", str(png))
     assert r.returncode == 0 and out.read_text().splitlines() == lines
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
     r = _mpades("soccer", "advise", str(tmp_path / "none.rcg"))
     assert r.returncode != 0 and "none.rcg: cannot read" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1

@@ -43,7 +43,7 @@ def test_match_json_and_coach(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
-        (["--left", "chasers", "--right", "strikers"], "unknown team 'strikers' (teams: advised, base, chasers, dribblers, long_ball, pressing, short_pass, statues"),
+        (["--left", "chasers", "--right", "strikers"], "unknown team 'strikers' (teams: advised, base, chasers, dribblers, long_ball, pressing, short_pass, statues, utility"),
         (["--left", "chasers", "--right", "chasers", "--set", "bal_decay=1"],
          "unknown parameter 'bal_decay' (did you mean 'ball_decay'?)"),
         (["--left", "chasers", "--right", "chasers", "--set", "half_time=x"],
@@ -83,3 +83,15 @@ def test_malformed_script_line_is_one_line_error(tmp_path, capsys):
     assert main(["soccer", "script", str(script), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "bad.jsonl:2: commands[0]" in err and err.count("\n") == 1
+
+
+def test_coach_params_ride_on_the_coach_option():
+    from domains.soccer.cli import _coaches, match_config
+
+    coaches = _coaches(["l=amdp:logs=runs/*.rcg:gamma=0.9", "r=sayer"])
+    cfg = match_config("statues", "statues", coaches=coaches)
+    entries = {a["name"]: a for a in cfg["agents"] if a["role"] == "coach"}
+    assert entries["l-coach"]["type"] == "coach.soccer_amdp:AmdpCoach"
+    assert entries["l-coach"]["params"] == {"team": "statues_l", "logs": "runs/*.rcg",
+                                            "gamma": 0.9}
+    assert entries["r-coach"]["params"] == {"team": "statues_r"}

@@ -8,6 +8,7 @@ from typing import Any
 import pytest
 
 from domains.soccer.drills import AttackDrillParams
+from domains.soccer.teams.opponents import StyledParams
 from domains.soccer.teams.utility import ball_value, loss_cost, success
 from mpades.config import parse_config
 from mpades.runner import run
@@ -65,6 +66,14 @@ def test_the_utility_team_follows_clang_through_the_advised_interpretation() -> 
     assert advice and all(a["heard"] and not a["problems"] for a in advice)
     assert sum(a["followed"].get("dribble", 0) for a in advice) > 0
     assert sum(a["chosen"].get("dribble", 0) for a in advice) > 0  # it changed decisions
+
+
+def test_an_opponent_is_named_by_its_style_in_a_run_config() -> None:
+    p = StyledParams(style="long_ball", team="x")
+    assert (p.formation, p.pass_max, p.set_play_defence) == ("3-5-2", 45.0, "chase")
+    assert StyledParams(style="long_ball", pass_max=30.0).pass_max == 30.0  # given values win
+    with pytest.raises(ValueError, match="style"):
+        StyledParams(style="catenaccio")
 
 
 def test_utility_values_and_bad_drill_params() -> None:

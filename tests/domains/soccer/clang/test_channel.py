@@ -218,3 +218,17 @@ def test_steps_while_the_clock_stands_deliver_one_message_each():
     for _ in range(3):
         assert ch.submit(0, "before_kick_off", RULE).accepted
     assert [len(ch.step(0, "before_kick_off")) for _ in range(4)] == [1, 1, 1, 0]
+
+
+def test_limits_from_server_params_by_name_one_mapping_for_server_and_coach():
+    from domains.soccer.clang.channel import limits_from_params
+    from domains.soccer.params import ServerParams
+    from domains.soccer.server.online_coach import channel_limits
+
+    assert channel_limits(ServerParams()) == ChannelLimits() == limits_from_params({})
+    got = limits_from_params({"clang_win_size": 100, "clang_rule_win": 3, "clang_mess_delay": 5,
+                              "say_coach_cnt_max": 7, "unrelated": 1})
+    assert (got.window, got.delay, got.freeform_per_game) == (100, 5, 7)
+    assert got.per_window == {**ChannelLimits().per_window, "rule": 3}
+    assert channel_limits(ServerParams(clang_win_size=100, clang_rule_win=3)) == \
+        limits_from_params({"clang_win_size": 100, "clang_rule_win": 3})
