@@ -19,7 +19,6 @@ import fcntl
 import hashlib
 import json
 import os
-import shutil
 import tempfile
 from pathlib import Path
 
@@ -96,7 +95,3 @@ def corpus_logs(corpus: Corpus, root: Path | None = None) -> list[str]:
                     play_game(corpus, i, path)
     return [str(p) for p in paths]
 
-
-def clear_cache(corpus: Corpus, root: Path | None = None) -> None:
-    """Delete a corpus's cached games."""
-    shutil.rmtree((root or cache_root()) / "soccer_corpus" / corpus.key(), ignore_errors=True)

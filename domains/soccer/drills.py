@@ -30,7 +30,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from domains.soccer.protocol.parse import ParseError, parse
-from mpades.agent import Agent, AgentSetup, ThinkContext
+from mpades.agent import Agent, ThinkContext
 
 HALF_LENGTH, HALF_WIDTH = 52.5, 34.0
 OUTCOMES = ("goal", "defence", "out", "timeout")
@@ -88,9 +88,6 @@ class AttackDrill(Agent):
         self.finished = False
         self.waited = 0
         self.defence_looks = 0
-
-    def setup(self, ctx: AgentSetup) -> None:
-        super().setup(ctx)
 
     # ---- reading the look -----------------------------------------------------------------
     def _outcome(self, look: dict[str, Any]) -> str | None:
