@@ -18,7 +18,8 @@ the machine's load.
 **Agents.**  Roles: ``player``, ``goalie`` (a player that connects with
 ``(goalie)``), ``coach`` (the online coach) and ``trainer``.  Players and
 coaches name their team in ``params.team``; unums follow config order within
-a team, as connection order does on the server.  ``params.protocol`` is
+a team, as connection order does on the server, unless ``params.unum`` asks for
+one (as a reconnecting client does; a set-play scenario with a few players).  ``params.protocol`` is
 ``"text"`` (default: the server's own messages) or ``"data"`` (the same
 content as structured data, see :mod:`domains.soccer.protocol.parse`);
 ``params.version`` is the client's protocol version (default 19).
@@ -168,8 +169,12 @@ class SoccerWorld(WorldModel):
                     side = st.connect_coach(team, version=version, protocol=protocol)
                     self._clients[info.name] = ("coach", side)
                 else:
+                    unum = params.get("unum")
+                    if unum is not None and (isinstance(unum, bool) or unum not in range(1, 12)):
+                        raise ConfigError(f"agent {info.name!r}: params.unum must be 1..11, "
+                                          f"got {unum!r}")
                     i = st.connect_player(team, goalie=role == "goalie", version=version,
-                                          protocol=protocol)
+                                          protocol=protocol, unum=unum)
                     self._clients[info.name] = ("player", i)
             except ConnectError as exc:
                 raise ConfigError(f"agent {info.name!r} (team {team!r}): the server refuses it: "

@@ -24,6 +24,8 @@ class BaseStyle(BaseModel):
     team: str = "left"
     protocol: Literal["text", "data"] = "data"
     version: int = 19
+    unum: int | None = Field(None, ge=1, le=11,
+                             description="the unum to connect as (None: the next free one)")
     formation: str | dict[str, Any] = Field(
         "4-4-2", description="a formation name (4-4-2, 4-3-3, 3-5-2, 5-3-2) or a mapping of 11 roles")
     pass_min: float = Field(4.0, ge=1.0, le=60.0, description="shortest pass (m)")

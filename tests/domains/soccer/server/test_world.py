@@ -159,3 +159,15 @@ def test_agents_without_a_role_are_players():
                           "params": {"team": "north"}}]}
     summary = run(parse_config(config))
     assert summary["metrics"]["team_l"] == "north" and summary["status"] == "ok"
+
+
+def test_a_player_may_ask_for_its_unum_and_a_bad_one_is_a_config_error():
+    from mpades.config import ConfigError
+
+    first, second = Recorder(), Recorder()
+    play({"a": (first, "player", {"team": "A", "unum": 9}), "b": (second, "player", {"team": "A"})},
+         end_time=20)
+    inits = [parse(m) for m in first.seen[0] + second.seen[0] if m.startswith("(init")]
+    assert [m["unum"] for m in inits] == [9, 1]
+    with pytest.raises(ConfigError, match=r"agent 'a': params.unum must be 1..11, got 12"):
+        play({"a": (Recorder(), "player", {"team": "A", "unum": 12})}, end_time=20)
