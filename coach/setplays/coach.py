@@ -22,8 +22,9 @@ plays from where the opponents were ``observe_delta`` cycles after the kick
 is the library's first model, hold, as the default is.
 
 Its metric ``setplays`` lists each set play (the model planned with, the
-plan's prediction and waypoints, the chunks said) and ``posterior`` the final
-posterior.
+plan's prediction and waypoints, the chunks said), ``posterior`` the final
+posterior, ``recognised`` its MAP model and ``recognised_true`` whether that is
+``truth``.
 """
 
 from __future__ import annotations
@@ -124,6 +125,9 @@ class SetPlayCoach(Agent):
         if self._changed:
             ctx.metric("setplays", self.plays)
             ctx.metric("posterior", {k: round(v, 4) for k, v in self.posterior.posterior.items()})
+            ctx.metric("recognised", self.posterior.recognised)
+            if self.p.truth is not None:
+                ctx.metric("recognised_true", int(self.posterior.recognised == self.p.truth))
             self._changed = False
 
     def _referee(self, message: str) -> None:

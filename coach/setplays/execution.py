@@ -281,12 +281,23 @@ class PlanRun:
 
     # ---- reporting -------------------------------------------------------------------------
 
+    def violations(self) -> int:
+        """How many of the plan's constraints the times this player knows break."""
+        ex = self.executor
+        out = 0
+        for c in self.plan.mastn.stn.constraints:
+            ti, tj = ex.time_of(c.i), ex.time_of(c.j)
+            if not (math.isnan(ti) or math.isnan(tj)) and not c.lo - 1e-9 <= tj - ti <= c.hi + 1e-9:
+                out += 1
+        return out
+
     def summary(self) -> dict[str, Any]:
         """What happened, for the player's metrics."""
         ex = self.executor
         out: dict[str, Any] = {"plan": self.plan.mastn.plan_id, "start": self.start,
                                "status": ex.status, "executed": dict(self.executed),
-                               "learned": {k: list(v) for k, v in self.learned.items()}}
+                               "learned": {k: list(v) for k, v in self.learned.items()},
+                               "violations": self.violations()}
         if ex.abort is not None:
             out["abort"] = {"point": self.plan.mastn.stn.points[ex.abort.point],
                             "by": ex.abort.agent or "heard", "reason": ex.abort.reason,

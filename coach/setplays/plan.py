@@ -25,7 +25,9 @@ owner's notice (a player ``say`` of at most 10 characters,
 
 Each point carries an :class:`Action` (kind, target, ball speed); a plan
 travels as the MASTN's chunks (:func:`coach.mastn.encode_plan`) followed by
-one action chunk ``<id>A<payload>``, each a CLang ``freeform`` message.
+its action chunks ``<id>A<k><n><payload>`` (chunk ``k`` of ``n + 1``, base 36;
+the payload lists each point's ``kind x y speed``, as many of those numbers as
+the kind needs, joined by ``+``), each a CLang ``freeform`` message.
 Positions are in the planning team's coordinates (its own goal at x = -52.5).
 """
 
@@ -48,7 +50,8 @@ START, KICK1, GO_A, RECV_A, KICK2, GO_B, RECV_B, SHOOT = range(len(POINTS))
 #: what a point's owner does: kick the ball, run to a point, take the ball, or nothing
 KINDS = {"start": "start", "kick1": "kick", "goA": "go", "recvA": "receive", "kick2": "kick",
          "goB": "go", "recvB": "receive", "shoot": "kick"}
-ACTION_CHUNK = re.compile(r"([a-z])A(.*)", re.DOTALL)
+ACTION_CHUNK = re.compile(r"([a-z])A([0-9a-z])([0-9a-z])(.*)", re.DOTALL)
+DIGITS = "0123456789abcdefghijklmnopqrstuvwxyz"
 
 
 @dataclass(frozen=True)
@@ -133,10 +136,14 @@ def encode(plan: SetPlayPlan, max_length: int = 128) -> list[str]:
     chunks = encode_plan(plan.mastn, max_length)
     body = "+".join(" ".join([a.kind[0], *(_num(v) for v in (a.x, a.y, a.speed)[:_FIELDS[a.kind]])])
                     for a in plan.actions)
-    text = f"{plan.mastn.plan_id}A{body}"
-    if len(text) > max_length:
-        raise PlanError(f"the action chunk needs {len(text)} characters; at most {max_length}")
-    return [*chunks, text]
+    size = max_length - 4  # <id> A <k> <n>
+    pieces = [body[k:k + size] for k in range(0, len(body), size)]
+    if len(pieces) > len(DIGITS):
+        raise PlanError(f"the actions need {len(pieces)} chunks of {max_length} characters; "
+                        f"at most {len(DIGITS)}")
+    last = DIGITS[len(pieces) - 1]
+    return [*chunks, *(f"{plan.mastn.plan_id}A{DIGITS[k]}{last}{piece}"
+                       for k, piece in enumerate(pieces))]
 
 
 _KIND_OF = {"s": "start", "k": "kick", "g": "go", "r": "receive"}
@@ -149,20 +156,27 @@ def is_chunk(text: str) -> bool:
     return is_plan_chunk(text) or ACTION_CHUNK.fullmatch(text) is not None
 
 
+def _count(text: str) -> int:
+    """How many chunks of its kind the plan has, read off a chunk's header."""
+    return DIGITS.index(text[3]) + 1
+
+
 def decode(chunks: Iterable[str]) -> SetPlayPlan:
     """The plan said by ``chunks``; :class:`~coach.mastn.PlanError` naming what is wrong."""
-    mastn_chunks, actions = [], None
+    mastn_chunks, parts = [], {}
+    last = None
     for text in chunks:
         m = ACTION_CHUNK.fullmatch(text)
-        if m is not None and not is_plan_chunk(text):
-            actions = (m.group(1), m.group(2))
+        if m is not None:
+            parts[DIGITS.index(m.group(2))] = m.group(4)
+            last = DIGITS.index(m.group(3))
         else:
             mastn_chunks.append(text)
     mastn = decode_plan(mastn_chunks)
-    if actions is None or actions[0] != mastn.plan_id:
-        raise PlanError(f"plan {mastn.plan_id}: no action chunk")
+    if last is None or sorted(parts) != list(range(last + 1)):
+        raise PlanError(f"plan {mastn.plan_id}: action chunks missing")
     out = []
-    for item in actions[1].split("+"):
+    for item in "".join(parts[k] for k in range(last + 1)).split("+"):
         parts = item.split(" ")
         kind = _KIND_OF.get(parts[0])
         if kind is None or len(parts) != 1 + _FIELDS[kind]:
@@ -181,6 +195,11 @@ class ChunkCollector:
     def __init__(self) -> None:
         self._chunks: dict[str, dict[str, str]] = {}
 
+    @property
+    def pending(self) -> bool:
+        """Whether a plan is partly heard."""
+        return bool(self._chunks)
+
     def add(self, text: str) -> SetPlayPlan | None:
         """Take one heard chunk; returns the plan when this chunk completes it.
 
@@ -188,17 +207,11 @@ class ChunkCollector:
         """
         if not is_chunk(text):
             return None
-        pid = text[0]
-        got = self._chunks.setdefault(pid, {})
-        key = "A" if ACTION_CHUNK.fullmatch(text) and not is_plan_chunk(text) else text[:3]
-        if key == "A" or key not in got:
-            got[key] = text
-        mastn_keys = [k for k in got if k != "A"]
-        if "A" not in got or not mastn_keys:
-            return None
-        last = mastn_keys[0][2]
-        total = int(last, 36) + 1
-        if len(mastn_keys) < total:
-            return None
-        del self._chunks[pid]
+        got = self._chunks.setdefault(text[0], {})
+        got[text[:3]] = text  # "<id>P<k>" or "<id>A<k>": a chunk heard again replaces itself
+        for kind in "PA":
+            mine = [c for k, c in got.items() if k[1] == kind]
+            if not mine or len(mine) < _count(mine[0]):
+                return None
+        del self._chunks[text[0]]
         return decode(got.values())

@@ -10,8 +10,12 @@ run decides its commands the base behaviour waits; when it is done, or
 aborted, the player plays its base behaviour again (a kicker keeps off the
 ball it has just passed, as the base team's set-play taker does).
 
-Its metric ``plans`` lists each plan it took part in (:meth:`PlanRun.summary`).
-The domain's own team list does not import this (the domain imports no coach
+Its metric ``plans`` lists each plan it took part in (:meth:`PlanRun.summary`);
+``plan_violations`` counts the plans' constraints broken by the times it knows,
+``plans_done`` and ``plans_aborted`` are the shares of its plans that ended so.
+While the coach is saying a plan at our set play (some chunks heard, not
+all) the players hold still for up to :data:`PLAN_WAIT` cycles, so the
+set play is not taken from under it.  The domain's own team list does not import this (the domain imports no coach
 module): a config names it ``coach.setplays.player:PlanPlayer``.
 """
 
@@ -33,6 +37,8 @@ from domains.soccer.teams.base_style import BaseStyle
 from mpades.agent import ThinkContext
 
 _PLAN_FIELDS = ("plan_latency", "go_margin", "hold_back")
+#: cycles into our set play the players wait for a plan being said before playing it their way
+PLAN_WAIT = 30
 
 
 class PlanStyle(BaseStyle):
@@ -63,10 +69,19 @@ class PlanPlayer(advised.AdvisedPlayer):
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
         super().think(ctx, sensation)
+        if not self._open and not self._reported and not self.runs:
+            # no plan yet: the metrics exist from the start (a study reads them in every run)
+            for name in ("plan_violations", "plans_done", "plans_aborted"):
+                ctx.metric(name, 0)
+            self._open = True
         if self.runs and (self.run is not None or self._open):
             summary = [r.summary() for r in self.runs]
             if summary != self._reported:
                 ctx.metric("plans", summary)
+                n = len(summary)
+                ctx.metric("plan_violations", sum(r["violations"] for r in summary))
+                ctx.metric("plans_done", sum(r["status"] == "done" for r in summary) / n)
+                ctx.metric("plans_aborted", sum(r["status"] == "aborted" for r in summary) / n)
                 self._reported = summary
             self._open = self.run is not None  # one more report after a run ends
 
@@ -86,6 +101,13 @@ class PlanPlayer(advised.AdvisedPlayer):
                 self.keep_off_until = max(self.keep_off_until, last + NO_SECOND_TOUCH)
             if run.status != "running" and not run.has_news:
                 self.run = None  # done or off, and everything it had to say is said
+        elif (self.collector.pending and wm.mode.our_set_play
+              and wm.step - wm.mode.since < PLAN_WAIT):
+            # the coach is still saying a plan: keep the set play as it is until it is heard
+            if wm.ball.seen_at >= 0:
+                skills.turn_to_point(wm, cmds, wm.ball.x, wm.ball.y)
+            skills.view_for_ball(wm, cmds)
+            return
         super().play(wm, cmds)
 
     def _hear_plans(self, wm: WorldModel) -> None:
