@@ -47,6 +47,7 @@ from coach.setplays.plan import (
     GO_A,
     GO_B,
     KICK1,
+    KICK2,
     RECV_A,
     RECV_B,
     START,
@@ -245,6 +246,27 @@ class SetPlayPlanner:
         return SetPlayPlan(mastn, actions, {"kind": "fixed", "waypoints": [w1.tolist(), w2.tolist()],
                                             "receivers": [ua, ub]})
 
+    def predicted(self, situation: Situation, plan: SetPlayPlan) -> float:
+        """The model's success estimate for ``plan`` (any plan of the template) in ``situation``,
+        its shot taken at the best of the goal points, as the search scores candidates."""
+        acts = plan.actions
+        w1, w2 = np.array([acts[KICK1].x, acts[KICK1].y]), np.array([acts[KICK2].x, acts[KICK2].y])
+        v1, v2 = acts[KICK1].speed, acts[KICK2].speed
+        ball = np.asarray(situation.ball, dtype=float)
+        pos = dict(situation.receivers)
+        a0 = np.asarray(pos[int(plan.mastn.owners[GO_A][1:])], dtype=float)
+        b0 = np.asarray(pos[int(plan.mastn.owners[GO_B][1:])], dtype=float)
+        decay = self.params.ball_decay
+        n1 = ball_cycles(float(np.hypot(*(w1 - ball))), v1, decay)
+        n2 = ball_cycles(float(np.hypot(*(w2 - w1))), v2, decay)
+        if n1 is None or n2 is None:
+            return 0.0
+        run_a = run_cycles(float(np.hypot(*(w1 - a0))), self.dyn)
+        cand = self._evaluate(ball, np.asarray(situation.kicker[1], dtype=float), a0, b0,
+                              np.asarray(situation.opponents, dtype=float), self.dyn.steps(200),
+                              w1, v1, n1, run_a, w2, v2, n2)
+        return 0.0 if cand is None else float(cand[0])
+
     def _actions(self, ball, w1, w2, goal, v1, v2) -> tuple[Action, ...]:
         return (Action("start"), Action("kick", *w1, v1), Action("go", *w1), Action("receive"),
                 Action("kick", *w2, v2), Action("go", *w2), Action("receive"),
@@ -405,5 +427,5 @@ def situation_from_positions(ball: Sequence[float], ours: dict[int, Sequence[flo
                      np.asarray(opponents, dtype=float), kind)
 
 
-__all__ = ["GO_A", "GO_B", "KICK1", "PlannerConfig", "SetPlayPlanner", "Situation",
+__all__ = ["PlannerConfig", "SetPlayPlanner", "Situation",
            "ball_cycles", "run_cycles", "situation_from_positions"]
