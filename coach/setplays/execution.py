@@ -13,11 +13,13 @@ agent name (``p<unum>``) and turns the plan into commands.  Each cycle
    that is off is said (abort message) and the player returns to its base
    behaviour at once;
 3. **it acts** on its own points: a *kick* when the point is ready and the ball
-   at its feet (the ball is held until the window opens); a *go* as late in its
-   window as ``go_margin`` allows (the receiver then meets the ball rather than
-   waits for it); a *receive* the cycle the ball is at its feet inside the
-   window (the ball is stopped and held if it comes early); between points it
-   runs to its waypoint, intercepts the ball as it arrives, or faces it.
+   at its feet (the ball is held until the window opens; after a reception it
+   may be the same cycle, a first-time pass or shot); a *go* ``go_margin``
+   cycles before its window closes (or once it may, when the ball already
+   comes near); a *receive* the cycle the ball is at its feet inside the
+   window (the ball is held if it comes early); between points it runs to a
+   spot beside its waypoint, off the pass's line, and goes for the ball once it
+   is near and will not roll through its kickable area by itself.
 
 Messages to say are queued: one ``say`` per cycle, each said ``repeat``
 times, since a listener hears one teammate a cycle and two speakers in the
