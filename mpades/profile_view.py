@@ -50,7 +50,8 @@ def summary_problem(summary: Any) -> str | None:
 
 
 def profile_rows(summary: dict[str, Any]) -> list[dict[str, Any]]:
-    """One row per agent: cycles, mean/p50/p95/max/total think time (s), share."""
+    """One row per agent: cycles, mean/p50/p95/max/total think time (s), share, and the
+    CPU seconds its think calls took (``cpu_s``; ``cpu_mean_s`` per cycle: 0 unless measured)."""
     sim_time = summary.get("sim_time") or 0
     rows = []
     for agent, st in summary["think"].items():
@@ -65,6 +66,7 @@ def profile_rows(summary: dict[str, Any]) -> list[dict[str, Any]]:
             "max_s": st.get("max_s", 0.0),
             "total_s": st.get("total_s", 0.0),
             "cpu_s": st.get("cpu_s", 0.0),
+            "cpu_mean_s": st.get("cpu_s", 0.0) / st["cycles"] if st.get("cycles") else 0.0,
             "share": st.get("share", total / sim_time if sim_time else 0.0),
             "lost": st.get("lost"),
         })
@@ -72,12 +74,15 @@ def profile_rows(summary: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 def render_think_table(summary: dict[str, Any], console: Console | None = None) -> None:
-    """Print the per-agent think-time table (times in milliseconds)."""
+    """Print the per-agent think-time table (times in milliseconds); measured agents also
+    show the mean CPU time of a cycle (``cpu``), which a cycle's whole ticks round up."""
     console = console or Console(width=120)
     table = Table(title="think time per agent (ms of simulated time)")
-    for col in ("agent", "mode", "cycles", "mean", "p50", "p95", "max", "total", "share"):
-        table.add_column(col, justify="left" if col in ("agent", "mode") else "right")
     rows = profile_rows(summary)
+    measured = any(r["mode"] == "measured" for r in rows)
+    cols = ("agent", "mode", "cycles", "mean", "p50", "p95", "max", "total", "share")
+    for col in cols + (("cpu",) if measured else ()):
+        table.add_column(col, justify="left" if col in ("agent", "mode") else "right")
     shown = rows if len(rows) <= 40 else rows[:20] + rows[-20:]
     for r in shown:
         name = r["agent"] + (" (lost)" if r["lost"] else "")
@@ -85,6 +90,8 @@ def render_think_table(summary: dict[str, Any], console: Console | None = None) 
             escape(name), escape(str(r["mode"])), str(r["cycles"]),
             *(f"{r[k] * 1000:.2f}" for k in ("mean_s", "p50_s", "p95_s", "max_s", "total_s")),
             f"{r['share'] * 100:.1f}%",
+            *((f"{r['cpu_mean_s'] * 1000:.3f}" if r["mode"] == "measured" else "-",)
+              if measured else ()),
         )
     console.print(table)
     if len(rows) > len(shown):
@@ -92,7 +99,9 @@ def render_think_table(summary: dict[str, Any], console: Console | None = None) 
 
 
 #: Panels drawn by :func:`plot_histograms`; more agents are summarised in the title.
-MAX_PANELS = 12
+MAX_PANELS = 24
+#: Up to this many panels go in one column; more in two (a soccer game's 22 players and a coach)
+ONE_COLUMN = 12
 
 
 def plot_histograms(summary: dict[str, Any], path: str, log: bool = False) -> None:
@@ -110,11 +119,13 @@ def plot_histograms(summary: dict[str, Any], path: str, log: bool = False) -> No
     tick = summary.get("tick_seconds") or 1.0
     items = [(a, st) for a, st in summary["think"].items() if st.get("histogram")]
     shown = items[:MAX_PANELS]
-    n = max(1, len(shown))
-    fig, axes = plt.subplots(n, 1, figsize=(7, 1.2 + 1.3 * n), sharex=True, squeeze=False)
+    columns = 1 if len(shown) <= ONE_COLUMN else 2
+    n = max(1, -(-len(shown) // columns))
+    fig, axes = plt.subplots(n, columns, figsize=(7 * columns, 1.2 + 1.3 * n), sharex=True,
+                             squeeze=False)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, (agent, st) in enumerate(shown):
-        ax = axes[i][0]
+        ax = axes[i % n][i // n]
         hist = {int(k): v for k, v in st["histogram"].items()}
         xs = sorted(hist)
         ax.bar([x * tick * 1000 for x in xs], [hist[x] for x in xs], width=tick * 1000 * 0.9,
@@ -125,10 +136,18 @@ def plot_histograms(summary: dict[str, Any], path: str, log: bool = False) -> No
         if log:
             ax.set_yscale("log")
         ax.set_ylabel("cycles")
-        ax.set_title(f"{agent} ({st.get('mode')}): {st.get('cycles', 0)} cycles, p50 "
+        cycles = st.get("cycles", 0)
+        cpu = (f", cpu {st['cpu_s'] / cycles * 1000:.3g} ms"
+               if st.get("mode") == "measured" and cycles and st.get("cpu_s") else "")
+        ax.set_title(f"{agent} ({st.get('mode')}): {cycles} cycles, p50 "
                      f"{st.get('p50_s', 0) * 1000:g} / p95 {st.get('p95_s', 0) * 1000:g} / max "
-                     f"{st.get('max_s', 0) * 1000:g} ms", fontsize="small", loc="left")
-    axes[-1][0].set_xlabel("think time per cycle (ms simulated; lines: p50, p95, max)")
+                     f"{st.get('max_s', 0) * 1000:g} ms{cpu}", fontsize="small", loc="left")
+    for i in range(len(shown), n * columns):  # the second column's empty last panel
+        axes[i % n][i // n].set_visible(False)
+    for c in range(columns):
+        bottom = axes[min(n, len(shown) - c * n) - 1 if shown else 0][c]
+        bottom.set_xlabel("think time per cycle (ms simulated; lines: p50, p95, max)")
+        bottom.xaxis.set_tick_params(labelbottom=True)
     more = f" (first {len(shown)} of {len(items)} agents)" if len(items) > len(shown) else ""
     fig.suptitle(f"think-time histogram per agent{more}")
     if not shown:

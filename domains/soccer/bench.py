@@ -7,7 +7,8 @@ machine inflates less), and the CPU time per cycle spent in the server's
 parts: physics, referee, vision (see, sense_body, see_global), messages
 (hearing, rendering, delivering to agents) and logs, the players' think
 where they report it (the player library's agents do), plus the rest (the
-kernel and other agents' thinking).
+kernel and other agents' thinking).  ``split_s`` adds the parts up: CPU seconds
+in the ``server`` (all its parts), the ``players_think`` and the ``rest``.
 """
 
 from __future__ import annotations
@@ -68,10 +69,13 @@ def bench_soccer(half_time: int = 300, seed: int = 0, digest: bool = True,
     think = sum(getattr(e.agent, "think_s", 0.0) for e in prepared.agents)
     if think:
         parts["players_think"] = round(1e6 * think / steps, 1)
-    parts["kernel_and_agents"] = round(1e6 * (cpu - sum(timing.values()) - think) / steps, 1)
+    server = sum(timing.values())
+    parts["kernel_and_agents"] = round(1e6 * (cpu - server - think) / steps, 1)
+    split = {"server": round(server, 3), "players_think": round(think, 3),
+             "rest": round(cpu - server - think, 3)}
     return {
         "cycles": cycles, "steps": steps, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
-        "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts,
+        "cycles_per_s": round(steps / wall, 1), "us_per_cycle": parts, "split_s": split,
         "digest": stats.digest, "score": [soccer.metrics()["score_l"], soccer.metrics()["score_r"]],
     }
 
@@ -86,6 +90,9 @@ def cmd_bench_soccer(args: argparse.Namespace) -> int:
     print(f"soccer {args.left} vs {args.right}: {result['steps']} steps ({result['cycles']} "
           f"cycles) in {result['wall_s']} s ({result['cpu_s']} s of CPU) = "
           f"{result['cycles_per_s']} cycles/s, score {result['score'][0]}-{result['score'][1]}")
+    split = result["split_s"]
+    print(f"  CPU: server {split['server']} s, players' think {split['players_think']} s, "
+          f"the rest (kernel, coach, other agents) {split['rest']} s")
     for part, us in result["us_per_cycle"].items():
         print(f"  {part:18} {us:8.1f} us/cycle")
     return 0

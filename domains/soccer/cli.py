@@ -3,7 +3,7 @@
 ::
 
     mpades soccer match --left TEAM --right TEAM [--coach NAME | --advice FILE] --seed N --out DIR
-        [--set K=V ...]
+        [--set K=V ...] [--think measured [--cpu-scale S] | --think replay --replay RUN] [--trace]
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
     mpades soccer view GAME.rcg [--port N] [--host H] [--no-browser]
     mpades soccer advise LOG.rcg [LOG.rcg ...] [--team NAME] [--out FILE]   (coach.soccer_amdp)
@@ -45,6 +45,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="what the players are sent: the server's text or structured data "
                    "(default: each team's own choice)")
     m.add_argument("--trace", action="store_true", help="also write the mpades trace")
+    m.add_argument("--think", choices=("declared", "measured", "replay"), default="declared",
+                   help="what a think cycle costs in simulated time: nothing (declared, the "
+                   "default), its CPU time (measured; `mpades profile OUT` shows it), or what an "
+                   "earlier run's trace recorded (replay --replay RUN)")
+    m.add_argument("--cpu-scale", type=float, default=None, metavar="S",
+                   help="with --think measured: simulated seconds per CPU second (default 1)")
+    m.add_argument("--replay", metavar="RUN", help="with --think replay: the earlier run's "
+                   "folder or trace.jsonl (it was played with --trace)")
     m.add_argument("--json", action="store_true", help="print the summary as JSON")
     m.set_defaults(func=cmd_match)
 
@@ -84,22 +92,42 @@ def _world_params(assignments: list[str], out: Path) -> dict[str, Any]:
 
 def _run(config: dict[str, Any], out: Path) -> dict[str, Any]:
     from mpades.config import ConfigError, parse_config
+    from mpades.hosts import HostError
     from mpades.runner import run
+    from mpades.think import ReplayError
 
     try:
         cfg = parse_config(config, "soccer")
         out.mkdir(parents=True, exist_ok=True)
-        return run(cfg, out, source="soccer")
-    except ConfigError as exc:
+        summary = run(cfg, out, source="soccer")
+    except (ConfigError, ReplayError, HostError) as exc:
         raise UserError(str(exc)) from None
+    _print_notes(summary["notes"])
+    return summary
+
+
+def _print_notes(notes: list[str]) -> None:
+    """The run's warnings on standard error, and its notes (one per measured agent whose
+    cycles cost a tick, often all 22 players) as the first and a count."""
+    import sys
+
+    warnings = [n for n in notes if not n.startswith("note:")]
+    rest = [n for n in notes if n.startswith("note:")]
+    for line in warnings + rest[:1]:
+        print(line, file=sys.stderr)
+    if len(rest) > 1:
+        print(f"note: and {len(rest) - 1} more agents like it (summary.json: notes)",
+              file=sys.stderr)
 
 
 def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str] | None = None,
                  world: dict[str, Any] | None = None, protocol: str | None = None,
-                 trace: bool = False, advice: dict[str, list[tuple[int, str]]] | None = None
-                 ) -> dict[str, Any]:
+                 trace: bool = False, advice: dict[str, list[tuple[int, str]]] | None = None,
+                 think: dict[str, Any] | None = None) -> dict[str, Any]:
     """The run config (as a mapping) of a match between two teams; ``advice`` maps a side to
-    the ``[cycle, message]`` script its online coach says (the ``script`` coach)."""
+    the ``[cycle, message]`` script its online coach says (the ``script`` coach); ``think`` is
+    every agent's think-time source (the config's ``[think]``, e.g. ``{"mode": "measured"}``;
+    default: declared, 0 ticks)."""
     from domains.soccer.teams import coach_agent, team_agents
 
     name_l, name_r = left.rpartition(":")[2], right.rpartition(":")[2]
@@ -113,8 +141,24 @@ def match_config(left: str, right: str, *, seed: int = 0, coaches: dict[str, str
     for side, script in (advice or {}).items():
         agents.append(coach_agent("script", side, name_l if side == "l" else name_r,
                                   script=[list(item) for item in script]))
-    return {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
-            "world": dict(world or {}), "agents": agents}
+    config = {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
+              "world": dict(world or {}), "agents": agents}
+    if think is not None:
+        config["think"] = dict(think)
+    return config
+
+
+def _think(args: argparse.Namespace) -> dict[str, Any] | None:
+    """The ``[think]`` table ``--think``, ``--cpu-scale`` and ``--replay`` ask for."""
+    if args.cpu_scale is not None and args.think != "measured":
+        raise UserError("--cpu-scale needs --think measured")
+    if (args.replay is not None) != (args.think == "replay"):
+        raise UserError("--think replay and --replay RUN go together")
+    if args.think == "measured":
+        return {"mode": "measured", "cpu_scale": 1.0 if args.cpu_scale is None else args.cpu_scale}
+    if args.think == "replay":
+        return {"mode": "replay", "trace": args.replay}
+    return None
 
 
 def _coaches(specs: list[str]) -> dict[str, str]:
@@ -153,9 +197,11 @@ def cmd_match(args: argparse.Namespace) -> int:
     both = sorted(set(coaches) & set(advice))
     if both:
         raise UserError(f"side {both[0]} has both a --coach and --advice (one coach per team)")
+    think = _think(args)
     try:
         config = match_config(args.left, args.right, seed=args.seed, coaches=coaches,
-                              world=world, protocol=args.protocol, trace=args.trace, advice=advice)
+                              world=world, protocol=args.protocol, trace=args.trace, advice=advice,
+                              think=think)
     except TeamError as exc:
         raise UserError(str(exc)) from None
     summary = _run(config, out)

@@ -15,4 +15,6 @@ def test_full_game_base_vs_base_within_target(benchmark):
     benchmark.extra_info.update(result)
     assert result["cycles"] >= 6000
     assert "players_think" in result["us_per_cycle"]
+    split = result["split_s"]  # the CPU time split into the server, the players' think, the rest
+    assert split["server"] > 0 and split["players_think"] > 0
     assert result["wall_s"] <= TARGET_S, result

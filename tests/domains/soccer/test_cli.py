@@ -49,6 +49,12 @@ def test_match_json_and_coach(tmp_path, capsys):
         (["--left", "chasers", "--right", "chasers", "--set", "half_time=x"],
          "half_time=x: expected an integer"),
         (["--left", "chasers", "--right", "chasers", "--coach", "r=nobody"], "unknown coach 'nobody'"),
+        (["--left", "chasers", "--right", "chasers", "--cpu-scale", "5"],
+         "--cpu-scale needs --think measured"),
+        (["--left", "chasers", "--right", "chasers", "--think", "replay"],
+         "--think replay and --replay RUN go together"),
+        (["--left", "chasers", "--right", "chasers", "--think", "measured", "--cpu-scale", "-1"],
+         "think.cpu_scale"),
     ],
 )
 def test_match_errors_are_one_line_with_exit_2(tmp_path, capsys, args, needle):
@@ -83,3 +89,39 @@ def test_malformed_script_line_is_one_line_error(tmp_path, capsys):
     assert main(["soccer", "script", str(script), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "bad.jsonl:2: commands[0]" in err and err.count("\n") == 1
+
+
+def test_measured_match_is_profiled_per_player_and_replays_exactly(tmp_path, capsys):
+    """``--think measured``: each player's think cycles cost their CPU time (x cpu_scale) in
+    simulated time; ``mpades profile`` shows every player (one plot panel each), and
+    ``--think replay`` of the traced run plays the same game bit for bit."""
+    from matplotlib.image import imread
+
+    out, again = tmp_path / "measured", tmp_path / "replayed"
+    scale = 20.0  # a player's cycle (about 0.1 ms of CPU) costs a tick or two
+    assert main(["soccer", "match", "--left", "base", "--right", "base", "--coach", "sayer",
+                 "--out", str(out), "--think", "measured", "--cpu-scale", str(scale), "--trace",
+                 *SHORT]) == 0
+    capsys.readouterr()
+    png = tmp_path / "think.png"
+    assert main(["profile", str(out), "--json", "--plot", str(png)]) == 0
+    rows = {r["agent"]: r for r in json.loads(capsys.readouterr().out)}
+    players = [f"{side}{unum}" for side in "lr" for unum in range(1, 12)]
+    assert sorted(rows) == sorted([*players, "l-coach"])
+    tick = 0.01
+    for name in players:
+        r = rows[name]
+        # (a collector's pause of a few ms, charged to the player it falls in, costs cycles)
+        assert r["mode"] == "measured" and r["cycles"] >= 30 and r["cpu_s"] > 0, r
+        # each cycle costs ceil(cpu x scale / tick) ticks: the total is the scaled CPU time,
+        # rounded up by less than a tick a cycle
+        scaled = r["cpu_s"] * scale
+        assert scaled <= r["total_s"] + 1e-9 <= scaled + r["cycles"] * tick + 1e-9, r
+        assert r["cpu_mean_s"] == pytest.approx(r["cpu_s"] / r["cycles"])
+    assert imread(png).shape[:2] == (1680, 1400)  # 23 panels: 2 columns of 12 rows, 100 dpi
+    measured = json.loads((out / "summary.json").read_text())
+    assert main(["soccer", "match", "--left", "base", "--right", "base", "--coach", "sayer",
+                 "--out", str(again), "--think", "replay", "--replay", str(out), *SHORT]) == 0
+    replayed = json.loads((again / "summary.json").read_text())
+    assert replayed["digest"] == measured["digest"]
+    assert replayed["think"]["l7"]["total_ticks"] == measured["think"]["l7"]["total_ticks"]
