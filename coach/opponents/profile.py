@@ -3,7 +3,8 @@
 ::
 
     python -m coach.opponents.profile short_pass long_ball ... [--games 10] [--against base]
-        [--first-seed 1] [--set half_time=50 ...] [--workers 2] [--log-dir DIR] [--json]
+        [--first-seed 1] [--set half_time=50 ...] [--free-kicks 200] [--workers 2]
+        [--log-dir DIR] [--json]
     python -m coach.opponents.profile --logs DIR [--json]
 
 Plays ``--games`` seeded games of each team (on the left) against
@@ -27,6 +28,11 @@ logs alone, as a coach would (:func:`profile_log`):
   :data:`MARKING` of an attacker; and the S3 movement model the naive-Bayes posterior picks over the
   pooled set plays (:func:`~coach.opponents.recognition.recognise`);
 * **goals** for and against.
+
+In open play ``base`` earns about one set play in 1000 cycles, too few to
+see a team's set-play movement; ``--free-kicks N`` has the trainer give
+``--against`` a free kick every ``N`` steps at :data:`FREE_KICK_SPOTS` in turn
+(:func:`free_kick_script`), so each team defends some ten set plays a game.
 
 ``--logs DIR`` profiles the games a previous run left in ``DIR`` (one
 sub-directory per game, named ``TEAM-SEED``).
@@ -58,6 +64,12 @@ MIN_PASS = 5.0
 MARKING = 3.0
 #: the set plays profiled: all but the kick-off (its defenders stand outside the centre circle)
 PROFILED_SET_PLAYS = tuple(m for m in SET_PLAY_MODES if m != "kick_off")
+#: where the trainer puts the ball for the other side's scripted free kicks (``--free-kicks``):
+#: metres in the profiled team's own frame (its goal at x = -52.5), midfield and its third in turn
+FREE_KICK_SPOTS = ((-30.0, -12.0), (-12.0, -8.0), (-26.0, 0.0), (-20.0, 20.0), (-34.0, 10.0),
+                   (-8.0, 8.0), (-36.0, -20.0), (-16.0, -24.0))
+#: the first scripted free kick comes this many steps into the game (after the kick-off)
+FIRST_FREE_KICK = 150
 
 
 @dataclass
@@ -209,6 +221,21 @@ def summarise(games: Sequence[GameProfile], plays: Sequence[SetPlay]) -> dict[st
     return out
 
 
+def free_kick_script(every: int, steps: int, taker: str = "r") -> str:
+    """A trainer script (JSON lines, :mod:`domains.soccer.script`) that gives side ``taker``
+    a free kick every ``every`` steps from :data:`FIRST_FREE_KICK` to ``steps``, the ball
+    stopped at :data:`FREE_KICK_SPOTS` in turn (in the defending side's own frame)."""
+    if every < 1:
+        raise ValueError(f"free kicks every {every} steps: must be at least 1")
+    flip = 1.0 if taker == "r" else -1.0  # the defenders' own frame to the server's
+    lines = []
+    for k, cycle in enumerate(range(FIRST_FREE_KICK, steps, every)):
+        x, y = FREE_KICK_SPOTS[k % len(FREE_KICK_SPOTS)]
+        lines.append(json.dumps({"cycle": cycle, "trainer": [
+            f"(move (ball) {flip * x:g} {flip * y:g} 0 0 0)", f"(change_mode free_kick_{taker})"]}))
+    return "".join(line + "\n" for line in lines)
+
+
 def play_and_log(team: str, against: str, seed: int, world: dict[str, Any], log_dir: str
                  ) -> str:
     """One game of ``team`` (left) against ``against``, logged in ``log_dir``; the rcg's path."""
@@ -225,12 +252,20 @@ def play_and_log(team: str, against: str, seed: int, world: dict[str, Any], log_
 
 def profile_teams(teams: Sequence[str], games: int, log_dir: str | Path, *, against: str = "base",
                   first_seed: int = 1, world: dict[str, Any] | None = None, workers: int = 1,
-                  delta: int = 10) -> dict[str, dict[str, Any]]:
+                  delta: int = 10, free_kicks: int = 0) -> dict[str, dict[str, Any]]:
     """Play ``games`` seeded games of each team against ``against`` (logs kept under
-    ``log_dir/TEAM-SEED``) and summarise each team from its logs."""
+    ``log_dir/TEAM-SEED``) and summarise each team from its logs; ``free_kicks`` > 0 gives
+    ``against`` a scripted free kick every that many steps (:func:`free_kick_script`)."""
+    world = dict(world or {})
+    if free_kicks:
+        cycles = 2 * 10 * int(world.get("half_time", 300))  # 100 ms cycles, two halves
+        script = Path(log_dir) / "free_kicks.jsonl"
+        script.parent.mkdir(parents=True, exist_ok=True)
+        script.write_text(free_kick_script(free_kicks, 2 * cycles), encoding="utf-8")
+        world["script"] = str(script.resolve())
     jobs = [(t, s) for t in teams for s in range(first_seed, first_seed + games)]
     args = ([t for t, _ in jobs], [against] * len(jobs), [s for _, s in jobs],
-            [dict(world or {})] * len(jobs), [str(Path(log_dir) / f"{t}-{s}") for t, s in jobs])
+            [world] * len(jobs), [str(Path(log_dir) / f"{t}-{s}") for t, s in jobs])
     if workers > 1:
         with ProcessPoolExecutor(workers) as pool:
             paths = list(pool.map(play_and_log, *args))
@@ -291,12 +326,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--delta", type=int, default=10, help="cycles from a set play's kick to its observation")
     p.add_argument("--set", action="append", default=[], metavar="K=V")
+    p.add_argument("--free-kicks", type=int, default=0, metavar="N",
+                   help="the trainer gives --against a free kick every N steps (0: none)")
     p.add_argument("--log-dir", default="profile-logs", help="where the games' logs go")
     p.add_argument("--logs", help="profile the games already logged under this directory")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
-    if args.games < 1 or args.delta < 1:
-        p.error("--games and --delta must be at least 1")
+    if args.games < 1 or args.delta < 1 or args.free_kicks < 0:
+        p.error("--games and --delta must be at least 1, --free-kicks at least 0")
     if not args.teams and not args.logs:
         p.error("name the teams to play, or --logs DIR")
     try:
@@ -304,7 +341,7 @@ def main(argv: list[str] | None = None) -> int:
         out = (profile_dir(args.logs, delta=args.delta) if args.logs else
                profile_teams(args.teams, args.games, args.log_dir, against=args.against,
                              first_seed=args.first_seed, world=world, workers=args.workers,
-                             delta=args.delta))
+                             delta=args.delta, free_kicks=args.free_kicks))
     except (ParamError, ValueError) as exc:
         p.error(str(exc))
     print(json.dumps(out, indent=2) if args.json else table(out))

@@ -345,9 +345,14 @@ def _rank_near(wm: WorldModel, x: float, y: float, exclude_goalie: bool = False)
 
 def _mark_target(wm: WorldModel, home: tuple[float, float], within: float = 15.0
                  ) -> tuple[float, float] | None:
-    """A spot goal-side of the opponent nearest to my home (within ``within`` m of it)."""
+    """A spot goal-side of the opponent nearest to my home (within ``within`` m of it).
+
+    Only players seen as opponents count: a player seen too near to show his team (a
+    teammate beside me, often) is no one to mark."""
     best, who = within, None
     for o in wm.opponents(20):
+        if o.ours is None:
+            continue
         d = math.hypot(o.x - home[0], o.y - home[1])
         if d < best:
             best, who = d, o

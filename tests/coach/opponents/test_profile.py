@@ -1,10 +1,11 @@
 """The four opponent teams differ where they are built to differ, as the coach reads it from
 their game logs (``coach.opponents.profile``).
 
-One seeded 400-cycle game of each against ``base``, with a trainer script that gives
-``base`` a free kick in midfield about every 45 cycles, so each team defends several set
-plays (in open play ``base`` earns about one set play in a 1000-cycle game).  The
-README's table is the 10-game measurement.
+One seeded 500-cycle game of each against ``base``, with the trainer script of
+``--free-kicks 60`` (a free kick for ``base`` every 60 steps, in midfield and in the
+defenders' third in turn), so each team defends several set plays (in open play ``base``
+earns about one set play in a 1000-cycle game).  The README's table is the 10-game
+measurement.
 """
 
 from __future__ import annotations
@@ -14,22 +15,18 @@ from pathlib import Path
 
 import pytest
 
-from coach.opponents.profile import main, play_and_log, profile_paths
+from coach.opponents.profile import free_kick_script, main, play_and_log, profile_paths
 from domains.soccer.teams.opponents import STYLES
 
 TEAMS = ("short_pass", "long_ball", "dribblers", "pressing")
-FREE_KICKS = [(120, -4.0, -12.0), (165, -8.0, 8.0), (210, 0.0, 20.0), (255, -10.0, -2.0),
-              (420, -4.0, -12.0), (465, -8.0, 8.0), (510, 0.0, 20.0), (555, -10.0, -2.0)]
 
 
 @pytest.fixture(scope="module")
 def profiles(tmp_path_factory) -> dict[str, dict]:
     root = tmp_path_factory.mktemp("profiles")
     script = root / "free_kicks.jsonl"
-    script.write_text("".join(json.dumps({"cycle": c, "trainer": [
-        f"(move (ball) {x} {y} 0 0 0)", "(change_mode free_kick_r)"]}) + "\n"
-        for c, x, y in FREE_KICKS))
-    world = {"half_time": 20, "extra_half_time": 0, "script": str(script)}
+    script.write_text(free_kick_script(60, 1000))
+    world = {"half_time": 25, "extra_half_time": 0, "script": str(script)}
     return {t: profile_paths([play_and_log(t, "base", 1, world, str(root / t))], "l")
             for t in TEAMS}
 
@@ -57,6 +54,16 @@ def test_set_play_movement_follows_each_teams_defence(profiles):
     assert profiles["dribblers"]["recognised"] == "fall_back"
     assert profiles["long_ball"]["recognised"] == "chase_ball"
     assert profiles["short_pass"]["recognised"] == "hold"
+    assert profiles["pressing"]["recognised"] == "mark_nearest"
+
+
+def test_free_kick_script_stops_the_ball_at_the_spots_for_the_taker():
+    lines = [json.loads(line) for line in free_kick_script(100, 400, taker="l").splitlines()]
+    assert [x["cycle"] for x in lines] == [150, 250, 350]
+    # the spots are in the defenders' own frame: mirrored when the right side defends
+    assert lines[0]["trainer"] == ["(move (ball) 30 12 0 0 0)", "(change_mode free_kick_l)"]
+    with pytest.raises(ValueError, match="at least 1"):
+        free_kick_script(0, 400)
 
 
 def test_profile_of_logs_that_are_not_there_is_a_one_line_error(tmp_path: Path, capsys):

@@ -54,3 +54,21 @@ def test_a_bad_style_value_is_a_config_error_naming_it():
     config["agents"][3]["params"]["pressing"] = -1
     with pytest.raises(ConfigError, match="pressing"):
         build(parse_config(config))
+
+
+def test_a_marker_marks_opponents_not_players_of_unknown_team():
+    """A player seen too near to show his team (a teammate beside the marker, often) is no
+    one to mark: the marker goes goal-side of the nearest player seen as an opponent."""
+    from domains.soccer.player.playmode import Mode
+    from domains.soccer.player.world import Track, WorldModel
+    from domains.soccer.teams.base import _mark_target
+
+    wm = WorldModel("pressing")
+    wm.unum, wm.side, wm.step = 4, "l", 100
+    wm.mode = Mode("free_kick_r", "l", 90)
+    wm.me.x, wm.me.y = -30.0, 0.0
+    wm.players = [Track(None, None, -30.5, 0.5, 100), Track(False, 9, -20.0, 0.0, 100)]
+    x, y = _mark_target(wm, (-30.0, 0.0))
+    assert (round(x, 2), round(y, 2)) == (-21.5, 0.0)  # 1.5 m goal-side of opponent 9
+    wm.players = wm.players[:1]
+    assert _mark_target(wm, (-30.0, 0.0)) is None
