@@ -7,6 +7,9 @@ A claim compares two conditions on one metric in a direction.  Its ``test``:
 * ``paired_t`` / ``wilcoxon`` -- for conditions that share seeds: the paired
   t-test or the Wilcoxon signed-rank test of the per-seed differences
   (statistics ``paired_t_p`` / ``wilcoxon_p``, below ``alpha``);
+* ``binomial`` -- for a metric that is 0 or 1 per run: a one-sided exact
+  binomial test that condition ``a``'s success rate is above the rate ``b``
+  (below, for ``"less"``; statistic ``binomial_p``, below ``alpha``);
 * ``bootstrap`` -- a bootstrap confidence interval of the oriented difference
   (statistic ``bootstrap_ci_low``, which must exceed ``margin``).  With ``c``
   and ``d`` the claim is a *difference of differences*,
@@ -31,11 +34,17 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from experiments.plan import Plan, condition_name
-from experiments.stats import bootstrap_did, bootstrap_difference, paired_greater, welch_greater
+from experiments.stats import (
+    binomial_greater,
+    bootstrap_did,
+    bootstrap_difference,
+    paired_greater,
+    welch_greater,
+)
 from experiments.study import ClaimSpec, parse_selector
 
 STATISTIC = {"welch": "welch_p", "paired_t": "paired_t_p", "wilcoxon": "wilcoxon_p",
-             "bootstrap": "bootstrap_ci_low"}
+             "bootstrap": "bootstrap_ci_low", "binomial": "binomial_p"}
 REPRODUCED, NOT_REPRODUCED, INCONCLUSIVE = "reproduced", "not reproduced", "inconclusive"
 
 #: ``values[metric][condition]``: one ``(seed, value)`` per finished run, in seed order.
@@ -116,7 +125,8 @@ def claim_cases(plan: Plan, spec: ClaimSpec) -> list[tuple[str, ...]]:
     """The condition names a claim compares -- ``(a, b)``, or ``(a, b, c, d)`` for a
     difference of differences -- one tuple per ``for_each`` cell in the plan."""
     factors = plan.study.factors
-    sides = [s for s in ("a", "b", "c", "d") if getattr(spec, s) is not None]
+    sides = [s for s in ("a", "b", "c", "d") if getattr(spec, s) is not None
+             and not (s == "b" and spec.test == "binomial")]
     sels = [parse_selector(getattr(spec, s), factors, f"claims.{spec.id}.{s}") for s in sides]
     present = {c.name for c in plan.conditions}
     axes = [[(f, lv) for lv in factors[f]] for f in spec.for_each]
@@ -141,8 +151,30 @@ def _paired(*samples: list[tuple[int, float]]) -> list[list[float]] | None:
     return [[v for s, v in xs if s in common] for xs in samples]
 
 
+def _binomial_case(spec: ClaimSpec, a: str, data: list[tuple[int, float]]) -> CaseResult:
+    """Condition ``a``'s success rate (values 0 or 1) against the rate ``spec.b``."""
+    rate = float(spec.b)  # type: ignore[arg-type]  # a number, as the spec checked
+    xs = [v for _, v in data]
+    base = {"a": a, "b": f"rate {rate:g}", "n_a": len(xs), "n_b": 0, "mean_a": _mean(xs),
+            "mean_b": rate}
+    if len(xs) < 2:
+        note = "no data: none of its runs are recorded" if not xs else \
+            "needs at least 2 finished runs"
+        return CaseResult(**base, value=math.nan, reproduced=False, note=note, enough_data=False)
+    if any(v not in (0.0, 1.0) for v in xs):
+        return CaseResult(**base, value=math.nan, reproduced=False, enough_data=False,
+                          note=f"{spec.metric}: the binomial test needs values 0 or 1")
+    p = binomial_greater(int(sum(xs)), len(xs), rate, spec.direction == "greater")
+    ok = p < spec.threshold
+    note = "" if ok else f"p = {p:.3g} is not below alpha = {spec.threshold:g}"
+    return CaseResult(**base, value=p, reproduced=ok, note=note,
+                      detail={"successes": float(sum(xs))})
+
+
 def _test_case(spec: ClaimSpec, names: tuple[str, ...],
                data: list[list[tuple[int, float]]]) -> CaseResult:
+    if spec.test == "binomial":
+        return _binomial_case(spec, names[0], data[0])
     values = [[v for _, v in xs] for xs in data]
     xa, xb = values[0], values[1]
     a, b = names[0], names[1]

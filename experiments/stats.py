@@ -44,6 +44,13 @@ def describe(values: Sequence[float], confidence: float = 0.95) -> Described:
     return Described(n, mean, sd, float(low), float(high))
 
 
+def binomial_greater(successes: int, trials: int, rate: float, greater: bool = True) -> float:
+    """One-sided exact binomial test: the p-value of a success rate above ``rate`` (below it
+    with ``greater=False``) after ``successes`` of ``trials``."""
+    return float(stats.binomtest(successes, trials, rate,
+                                 alternative="greater" if greater else "less").pvalue)
+
+
 def welch_greater(a: Sequence[float], b: Sequence[float], margin: float = 0.0
                   ) -> tuple[float, float]:
     """One-sided Welch's t-test of ``mean(a) - mean(b) > margin``: ``(t, p)``.

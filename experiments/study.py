@@ -27,6 +27,7 @@ each run, the claims to test and a ``quick`` variant for CI::
     direction = "greater"             # mean(a) > mean(b)
     test = "welch"                    # welch | paired_t | wilcoxon (alpha) | bootstrap
                                       # (confidence; with c, d: (a - b) - (c - d) > margin)
+                                      # | binomial (alpha; b a rate: P(metric = 1) > b)
 
     [[figures]]                       # optional: a learning-curve figure of chosen
     id = "speed"                      # conditions, written as figure_speed.png
@@ -116,7 +117,11 @@ class ClaimSpec(BaseModel):
     ``paired_t`` and ``wilcoxon`` test the per-seed differences of conditions
     that share seeds (paired t-test, Wilcoxon signed-rank; ``p < alpha``);
     the bootstrap test computes a ``confidence`` bootstrap interval of the
-    difference (reproduced if its lower end is above ``margin``).  With ``c``
+    difference (reproduced if its lower end is above ``margin``); the
+    binomial test takes a metric that is 0 or 1 per run (a success) and a
+    rate ``b`` in (0, 1) instead of a condition: a one-sided exact binomial
+    test that condition ``a``'s success rate is above ``b`` (``"less"``:
+    below), reproduced if ``p < alpha``.  With ``c``
     and ``d`` (bootstrap only) the claim is a difference of differences:
     ``(a - b) - (c - d) > margin`` (``"less"``: ``(b - a) - (d - c)``).  With
     ``for_each``, the claim is tested within every level combination of the
@@ -128,11 +133,11 @@ class ClaimSpec(BaseModel):
     text: str = ""
     metric: str
     a: Selector
-    b: Selector
+    b: Selector | float = Field(description="a condition, or a rate (test = \"binomial\")")
     c: Selector | None = Field(None, description="difference of differences: (a - b) - (c - d)")
     d: Selector | None = None
     direction: Literal["greater", "less"] = "greater"
-    test: Literal["welch", "paired_t", "wilcoxon", "bootstrap"] = "welch"
+    test: Literal["welch", "paired_t", "wilcoxon", "bootstrap", "binomial"] = "welch"
     alpha: float | None = Field(None, gt=0, lt=1,
                                 description="welch, paired_t, wilcoxon: the significance level")
     confidence: float | None = Field(None, gt=0, lt=1, description="bootstrap: the CI level")
@@ -150,6 +155,15 @@ class ClaimSpec(BaseModel):
                              "\"wilcoxon\"; bootstrap uses 'confidence'")
         if (self.c is None) != (self.d is None):
             raise ValueError("a difference of differences needs both 'c' and 'd'")
+        if self.test == "binomial":
+            if isinstance(self.b, str | dict) or not 0 < self.b < 1:
+                raise ValueError("test = \"binomial\" compares a success rate with b, a rate "
+                                 f"in (0, 1); got b = {self.b!r}")
+            if self.c is not None or self.margin:
+                raise ValueError("test = \"binomial\" takes neither c, d nor a margin")
+        elif not isinstance(self.b, str | dict):
+            raise ValueError(f"b = {self.b!r} is a number: only test = \"binomial\" compares "
+                             "with a rate; the other tests need a condition")
         if self.c is not None and self.test != "bootstrap":
             raise ValueError("a difference of differences (c, d) is tested with "
                              "test = \"bootstrap\"")
@@ -271,7 +285,7 @@ class Study(BaseModel):
                     f"(the study has: {', '.join(self.metrics)})"
                 )
             for side in ("a", "b", "c", "d"):
-                if getattr(claim, side) is None:
+                if getattr(claim, side) is None or (side == "b" and claim.test == "binomial"):
                     continue
                 sel = parse_selector(getattr(claim, side), self.factors, f"{where}.{side}")
                 fixed = set(sel) | set(claim.for_each)

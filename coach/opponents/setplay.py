@@ -131,6 +131,35 @@ def _side_indices(side: str) -> slice:
     return slice(0, 11) if side == "l" else slice(11, 22)
 
 
+def defended_goal(defending: str) -> np.ndarray:
+    """The goal the ``defending`` side ("l"/"r") defends: ``(-GOAL_X, 0)`` for the left side,
+    ``(GOAL_X, 0)`` for the right (the server does not swap sides at half time)."""
+    return np.array([-GOAL_X if defending == "l" else GOAL_X, 0.0])
+
+
+def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int, defending: str,
+                      dynamics: Sequence[PlayerDynamics] = (),
+                      defenders: Sequence[int] | None = None,
+                      meta: dict[str, Any] | None = None) -> SetPlay:
+    """The set play taken at row ``start`` of a game's rows, observed ``delta`` rows later.
+
+    ``pos`` (T, 22, 2) are the players' positions per row (left side's unums
+    1..11, then the right side's), ``ball`` (T, 2) the ball's; row ``start``
+    is the last one before play resumes.  ``defenders`` are the defending
+    side's players kept (0-based unum - 1; default all eleven), which are also
+    their ``roles``; ``dynamics`` one per defender kept (default: the
+    server's default player).
+    """
+    team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
+    keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
+    end = start + delta
+    return SetPlay(
+        opponents=pos[start, team][keep], attackers=pos[start, other],
+        ball=ball[start:end + 1], goal=defended_goal(defending),
+        observed=pos[end, team][keep], attacker_path=pos[start:end + 1, other],
+        dynamics=tuple(dynamics), roles=keep, meta=dict(meta or {}))
+
+
 def set_plays_from_log(log: RcgLog, defending: str, delta: int,
                        modes: Sequence[str] = SET_PLAY_MODES) -> list[SetPlay]:
     """Every set play of the other side in ``log``, seen from the ``defending`` side ("l"/"r").
@@ -140,9 +169,8 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
     defends) before play resumes (``play_on``); it is observed ``delta``
     shows later if the game is still in ``play_on`` all that while (a set
     play cut short by a new stoppage is skipped).  The goal defended is
-    ``(-GOAL_X, 0)`` for the left side, ``(GOAL_X, 0)`` for the right side
-    (the server does not swap sides at half time).
-    Each opponent's dynamics are its logged player type's.
+    :func:`defended_goal`'s.  Each opponent's dynamics are its logged player
+    type's.
     """
     if defending not in ("l", "r"):
         raise ValueError(f"defending side must be 'l' or 'r', got {defending!r}")
@@ -156,8 +184,7 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
     mode = a["play_mode"]
     types = {t.id: t for t in log.player_types}
     params = ServerParams(**split_params(log.server_params)[0]) if log.server_params else None
-    dsl, asl = _side_indices(defending), _side_indices(attacking)
-    goal = np.array([-GOAL_X if defending == "l" else GOAL_X, 0.0])
+    dsl = _side_indices(defending)
     plays = []
     for k in range(len(mode) - 1):
         if mode[k] not in wanted or mode[k + 1] != "play_on":
@@ -167,9 +194,6 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
             continue
         dyn = tuple(PlayerDynamics.from_params(params, types.get(int(tid)))
                     for tid in a["type_id"][k, dsl])
-        plays.append(SetPlay(
-            opponents=a["pos"][k, dsl], attackers=a["pos"][k, asl],
-            ball=a["ball"][k:end + 1, 0:2], goal=goal, observed=a["pos"][end, dsl],
-            attacker_path=a["pos"][k:end + 1, asl], dynamics=dyn,
-            meta={"mode": str(mode[k]), "time": int(a["time"][k])}))
+        plays.append(observed_set_play(a["pos"], a["ball"][:, 0:2], k, delta, defending, dyn,
+                                       meta={"mode": str(mode[k]), "time": int(a["time"][k])}))
     return plays

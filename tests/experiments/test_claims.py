@@ -157,3 +157,47 @@ def test_paired_tests_need_shared_seeds() -> None:
     res = evaluate_claim(plan, plan.study.claims[0], {"score": values})
     assert res.verdict == "inconclusive"
     assert "needs at least 2 seeds finished in both conditions" in res.note
+
+
+# ---- the binomial test: a condition's success rate against a fixed rate ----------------------
+
+def _rate_claim(**fields: object) -> dict:
+    return _claim(**{"a": "coach=smart", "b": 0.5, "test": "binomial", **fields})
+
+
+def test_binomial_claim_tests_each_cases_success_rate_against_the_rate() -> None:
+    from scipy.stats import binomtest
+
+    plan = study_plan(STUDY, claims=[_rate_claim()])
+    assert claim_cases(plan, plan.study.claims[0]) == [(A1,), (A2,)]
+    hits = {A1: [1.0] * 11 + [0.0], A2: [1.0] * 9 + [0.0] * 3}
+    res = evaluate_claim(plan, plan.study.claims[0],
+                         {"score": {c: list(enumerate(v)) for c, v in hits.items()}})
+    ps = [binomtest(11, 12, 0.5, alternative="greater").pvalue,
+          binomtest(9, 12, 0.5, alternative="greater").pvalue]
+    assert res.statistic == "binomial_p" and res.value == pytest.approx(max(ps))
+    assert [c.value for c in res.cases] == pytest.approx(ps)
+    assert res.verdict == "not reproduced" and "coach=smart,limit=l2 vs rate 0.5" in res.note
+    assert res.cases[0].reproduced and res.cases[0].detail["successes"] == 11
+
+
+def test_binomial_claim_needs_values_zero_or_one_and_data() -> None:
+    plan = study_plan(STUDY, claims=[_rate_claim(for_each=[], a="coach=smart,limit=l1")])
+    spec = plan.study.claims[0]
+    res = evaluate_claim(plan, spec, {"score": {A1: [(0, 1.0), (1, 0.5)]}})
+    assert res.verdict == "inconclusive" and "values 0 or 1" in res.note
+    assert evaluate_claim(plan, spec, {"score": {}}).label == "inconclusive: no data"
+
+
+@pytest.mark.parametrize(("fields", "message"), [
+    ({"b": 1.5}, "a rate in (0, 1)"),
+    ({"b": "coach=none"}, "a rate in (0, 1)"),
+    ({"test": "welch"}, "only test = \"binomial\" compares with a rate"),
+    ({"margin": 0.1}, "neither c, d nor a margin"),
+])
+def test_a_bad_binomial_claim_is_a_one_line_error(fields: dict, message: str) -> None:
+    from experiments.study import StudyError
+
+    with pytest.raises(StudyError) as exc:
+        study_plan(STUDY, claims=[_rate_claim(**fields)])
+    assert message in str(exc.value) and "\n" not in str(exc.value)

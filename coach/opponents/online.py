@@ -1,0 +1,227 @@
+"""``RecognisingCoach``: the online coach that recognises the opponents' set-play model in a game.
+
+It turns its eye on and, from ``see_global`` and the referee's play modes
+alone (what the coach channel shows), watches every set play its own side
+takes (kick-ins, corners, goal and free kicks; not kick-offs): the
+opponents' positions when the set play is taken (the last cycle before
+``play_on``), the ball's path and our players' paths over the next
+``delta`` cycles, and where the opponents are then -- the observation of
+:func:`coach.opponents.setplay.observed_set_play`, as
+:func:`~coach.opponents.setplay.set_plays_from_log` reads it from a log
+(a set play cut short by a new stoppage is skipped).  The opponents' goalie
+is left out: in every team it follows its goalie code, not the team's
+set-play movement.
+
+After each observed set play it recognises the model over the five standard
+models (:func:`~coach.opponents.models.standard_models`, the formation for
+``return_to_formation`` being the opponents' mean positions in ``play_on``
+so far).  Players turn before they run, so a model's pace is unknown: the
+posterior treats it as a nuisance parameter with a uniform prior over
+:data:`PACES` and sums it out (each model's likelihood of the set plays so
+far is its mean over the paces; ``hold`` does not depend on it).  Also
+reported, for comparison: each model at its maximum-likelihood pace
+(:func:`~coach.opponents.recognition.fit_pace`'s choice, ``_fitted``) and at
+full pace (``_full_pace``).  The first ``max_plays`` set plays count.
+
+Reported metrics (``agents.<coach>.<name>`` in a study): ``set_plays`` and
+``set_play_times`` (the game time at each kick),
+``recognised`` (the MAP model after each set play), ``posterior`` (the last
+one), ``paces``; and with ``truth`` -- the model the opponents' code follows,
+read only for these metrics -- ``correct`` (1 if the MAP model after ``k``
+set plays is the truth, ``k = 1..max_plays``; 0 for a ``k`` not reached),
+``posterior_true``, ``correct_at_K`` for each ``K`` of ``report_at``, and the
+same for the fitted and full paces (``correct_fitted``,
+``correct_fitted_at_K``, ``correct_full_pace``, ``correct_full_pace_at_K``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+from scipy.special import logsumexp
+
+from coach.opponents.models import standard_models
+from coach.opponents.reach import PlayerDynamics
+from coach.opponents.setplay import SET_PLAY_MODES, SetPlay, observed_set_play
+from domains.soccer.params import ServerParams, split_params
+from mpades.agent import Agent, AgentSetup, ThinkContext
+
+#: the paces fitted (as :func:`coach.opponents.recognition.fit_pace`'s default), full pace first
+PACES = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2)
+MODEL_NAMES = ("hold", "chase_ball", "fall_back", "mark_nearest", "return_to_formation")
+
+
+class RecognisingParams(BaseModel):
+    """The coach's parameters (see the module docstring)."""
+
+    model_config = ConfigDict(extra="forbid")
+    team: str = Field(description="our team's name")
+    protocol: str = "data"
+    version: int = 19
+    delta: int = Field(10, ge=1, le=100, description="cycles from the kick to the observation")
+    max_plays: int = Field(10, ge=1, le=200, description="set plays that count")
+    truth: str | None = Field(None, description="the opponents' true model (for the metrics only)")
+    report_at: list[int] = Field([1, 3, 5, 10], description="k of the correct_at_k metrics")
+
+
+class RecognisingCoach(Agent):
+    """Online coach: watches our set plays and recognises the opponents' movement model."""
+
+    Params = RecognisingParams
+
+    def __init__(self, **params: Any) -> None:
+        self.p = RecognisingParams(**params)
+        if self.p.truth is not None and self.p.truth not in MODEL_NAMES:
+            raise ValueError(f"truth {self.p.truth!r} is not a model ({', '.join(MODEL_NAMES)})")
+        self.side: str | None = None
+        self.mode = "before_kick_off"
+        self.eye_sent = False
+        self.params = ServerParams()
+        self.pos: list[np.ndarray] = []
+        self.ball: list[np.ndarray] = []
+        self.modes: list[str] = []
+        self.times: list[int] = []
+        self.goalie = 0  # the opponents' goalie, 0-based unum - 1
+        self.pending: list[int] = []  # rows at which one of our set plays was taken
+        self.plays: list[SetPlay] = []
+        self.recognised: list[str] = []
+        self.recognised_fitted: list[str] = []
+        self.recognised_full: list[str] = []
+        self.posterior_true: list[float] = []
+        self.posterior: dict[str, float] = {}
+        self.paces: dict[str, float] = {}
+
+    def setup(self, ctx: AgentSetup) -> None:
+        super().setup(ctx)
+
+    # ---- sensing ----------------------------------------------------------------------------
+    @property
+    def defending(self) -> str:
+        return "r" if self.side == "l" else "l"
+
+    def _see(self, msg: dict[str, Any]) -> None:
+        pos = np.full((22, 2), np.nan)
+        ball = np.zeros(2)
+        ours = 0 if self.side == "l" else 11
+        for obj in msg["objects"]:
+            if obj["name"] == "b":
+                ball[:] = obj["x"], obj["y"]
+            elif obj["name"] == "p":
+                mine = obj["team"] == self.p.team
+                k = obj["unum"] - 1 + (ours if mine else 11 - ours)
+                pos[k] = obj["x"], obj["y"]
+                if not mine and obj.get("goalie"):
+                    self.goalie = obj["unum"] - 1
+        self.pos.append(pos)
+        self.ball.append(ball)
+        self.modes.append(self.mode)
+        self.times.append(int(msg["time"]))
+        self._advance()
+
+    def _advance(self) -> None:
+        """Start, drop or complete the pending set plays at the newest row."""
+        j = len(self.modes) - 1
+        ours = {f"{m}_{self.side}" for m in SET_PLAY_MODES if m != "kick_off"}
+        if j >= 1 and self.modes[j - 1] in ours and self.modes[j] == "play_on":
+            self.pending.append(j - 1)
+        still = []
+        for k in self.pending:
+            if self.modes[j] != "play_on":
+                continue  # cut short by a new stoppage
+            if j - k < self.p.delta:
+                still.append(k)
+            elif len(self.plays) < self.p.max_plays:
+                self._observe(k)
+        self.pending = still
+
+    def _observe(self, k: int) -> None:
+        pos, ball = np.array(self.pos[k:k + self.p.delta + 1]), np.array(self.ball[k:])
+        defenders = [i for i in range(11) if i != self.goalie]
+        team = slice(0, 11) if self.defending == "l" else slice(11, 22)
+        seen = pos[:, team][:, defenders]
+        if np.isnan(seen).any() or np.isnan(pos[0]).any():
+            return  # someone was not on the pitch
+        dyn = (PlayerDynamics.from_params(self.params),) * len(defenders)
+        self.plays.append(observed_set_play(pos, ball, 0, self.p.delta, self.defending, dyn,
+                                            defenders, {"mode": self.modes[k], "time": self.times[k]}))
+        self._recognise()
+
+    # ---- recognition ----------------------------------------------------------------------------
+    def _home(self) -> np.ndarray:
+        """The opponents' mean positions over the play_on rows so far (all rows if none)."""
+        pos, modes = np.array(self.pos), np.array(self.modes)
+        team = slice(0, 11) if self.defending == "l" else slice(11, 22)
+        rows = pos[modes == "play_on"] if (modes == "play_on").any() else pos
+        return np.nan_to_num(np.nanmean(rows[:, team], axis=0))
+
+    def _recognise(self) -> None:
+        models = standard_models(self._home())
+        # ll[m, p]: the summed log likelihood of every set play so far under model m at pace p
+        ll = np.array([[sum(m.with_pace(p).log_likelihood(play) for play in self.plays)
+                        for p in PACES] for m in models])
+        marginal = logsumexp(ll, axis=1) - np.log(len(PACES))  # the pace summed out
+        post = np.exp(marginal - logsumexp(marginal))
+        best = np.argmax(ll, axis=1)  # each model's maximum-likelihood pace (ties: full pace)
+        names = [m.name for m in models]
+        self.recognised.append(names[int(np.argmax(marginal))])
+        self.recognised_fitted.append(names[int(np.argmax(ll.max(axis=1)))])
+        self.recognised_full.append(names[int(np.argmax(ll[:, 0]))])
+        self.posterior = {n: round(float(v), 6) for n, v in zip(names, post, strict=True)}
+        self.paces = {n: PACES[int(b)] for n, b in zip(names, best, strict=True)}
+        if self.p.truth is not None:
+            self.posterior_true.append(float(post[names.index(self.p.truth)]))
+
+    def _correct(self, recognised: list[str]) -> list[int]:
+        hits = [int(r == self.p.truth) for r in recognised]
+        return hits + [0] * (self.p.max_plays - len(hits))
+
+    def report(self, ctx: ThinkContext) -> None:
+        """Report the metrics (see the module docstring)."""
+        ctx.metric("set_plays", len(self.plays))
+        ctx.metric("set_play_times", [p.meta["time"] for p in self.plays])
+        ctx.metric("recognised", self.recognised)
+        ctx.metric("posterior", self.posterior)
+        ctx.metric("paces", self.paces)
+        if self.p.truth is None:
+            return
+        ctx.metric("posterior_true", self.posterior_true)
+        for suffix, recognised in (("", self.recognised), ("_fitted", self.recognised_fitted),
+                                   ("_full_pace", self.recognised_full)):
+            correct = self._correct(recognised)
+            ctx.metric(f"correct{suffix}", correct)
+            for k in self.p.report_at:
+                ctx.metric(f"correct{suffix}_at_{k}", correct[k - 1] if k <= len(correct) else 0)
+
+    def think(self, ctx: ThinkContext, sensation: Any) -> None:
+        from domains.soccer.protocol.parse import ParseError, parse
+
+        seen = []
+        for raw in sensation or []:
+            try:
+                msg = parse(raw) if isinstance(raw, str) else raw
+            except ParseError:
+                continue
+            kind = msg.get("type")
+            if kind == "init":
+                self.side = msg.get("side") or self.side
+            elif kind == "server_param":
+                self.params = ServerParams(**split_params(msg["params"])[0])
+            elif kind == "hear" and msg.get("sender") == "referee":
+                text = str(msg["message"])
+                if text.startswith(("goal_l_", "goal_r_")):
+                    text = text[:6]
+                if not text.startswith(("yellow_card", "red_card")):
+                    self.mode = text
+            elif kind == "see_global":
+                seen.append(msg)
+        before = len(self.plays)
+        for msg in seen:  # after the referee's messages of the same cycle
+            self._see(msg)
+        if not self.eye_sent:
+            ctx.act("(eye on)")
+            self.eye_sent = True
+            self.report(ctx)
+        elif len(self.plays) > before:
+            self.report(ctx)

@@ -1,0 +1,58 @@
+"""The S3 study file: its opponents are the shipped teams, and its quick variant runs end to end."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from domains.soccer.teams.opponents import STYLES
+from experiments.plan import expand
+from experiments.study import load_study
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = ROOT / "experiments" / "studies" / "opponent_models.toml"
+#: each team's set_play_defence and the movement model its code follows (README, S3)
+TRUTH = {"hold": "hold", "chase": "chase_ball", "fall_back": "fall_back", "mark": "mark_nearest"}
+
+
+def test_each_opponent_level_is_the_shipped_team_with_its_true_model():
+    study = load_study(STUDY)
+    assert set(study.factors["opponent"]) == set(STYLES)
+    for team, level in study.factors["opponent"].items():
+        params = {"team": team, "protocol": "data", **STYLES[team]}
+        assert level["agents[opp1].params"] == params and level["agents[opp].params"] == params
+        assert level["agents[r-coach].params.truth"] == TRUTH[STYLES[team]["set_play_defence"]]
+    plan = expand(study, source=str(STUDY))
+    run = plan.runs[0].config
+    goalie, players = run["agents"][0], run["agents"][1]
+    assert goalie["role"] == "goalie" and players["count"] == 10  # unum 1 is the goalie
+
+
+def test_study_has_the_s3_claims_and_enough_seeds():
+    study = load_study(STUDY)
+    assert {c.id for c in study.claims} == {"C1", "C1-one", "C1-six"}
+    assert all(c.test == "binomial" and c.for_each == ["opponent"] for c in study.claims)
+    assert study.seeds >= 30
+
+
+def test_quick_variant_runs_and_reports(tmp_path):
+    db, out = tmp_path / "r.sqlite", tmp_path / "report"
+    cmd = [sys.executable, "-m", "mpades.cli", "experiment"]
+    done = subprocess.run([*cmd, "run", str(STUDY), "--quick", "--db", str(db),
+                           "--no-progress", "--workers", "2"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=600, check=False)
+    assert done.returncode == 0, done.stderr
+    rep = subprocess.run([*cmd, "report", str(STUDY), "--quick", "--db", str(db),
+                          "--out", str(out), "--json"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=300, check=False)
+    assert rep.returncode == 0, rep.stderr
+    report = json.loads(rep.stdout)
+    assert report["runs"]["failed"] == 0 and report["runs"]["missing"] == 0
+    verdicts = {c["id"]: c for c in report["claims"]}
+    assert set(verdicts) == {"C1", "C1-one", "C1-six"}
+    assert all(c["statistic"] == "binomial_p" for c in verdicts.values())
+    one = {case["a"]: case["mean_a"] for case in verdicts["C1-one"]["cases"]}
+    assert one["opponent=dribblers"] == 1.0 and one["opponent=long_ball"] == 1.0, one
+    assert (out / "figure_s3_games.png").exists()
