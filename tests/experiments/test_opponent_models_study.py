@@ -9,6 +9,7 @@ from pathlib import Path
 
 from domains.soccer.teams.opponents import STYLES
 from experiments.plan import expand
+from experiments.recognition import games_curve
 from experiments.study import load_study
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -32,7 +33,7 @@ def test_each_opponent_level_is_the_shipped_team_with_its_true_model():
 
 def test_study_has_the_s3_claims_and_enough_seeds():
     study = load_study(STUDY)
-    assert {c.id for c in study.claims} == {"C1", "C1-one", "C1-six"}
+    assert {c.id for c in study.claims} == {"C1", "C1-one", "C1-five"}
     assert all(c.test == "binomial" and c.for_each == ["opponent"] for c in study.claims)
     assert study.seeds >= 30
 
@@ -51,8 +52,12 @@ def test_quick_variant_runs_and_reports(tmp_path):
     report = json.loads(rep.stdout)
     assert report["runs"]["failed"] == 0 and report["runs"]["missing"] == 0
     verdicts = {c["id"]: c for c in report["claims"]}
-    assert set(verdicts) == {"C1", "C1-one", "C1-six"}
+    assert set(verdicts) == {"C1", "C1-one", "C1-five"}
     assert all(c["statistic"] == "binomial_p" for c in verdicts.values())
     one = {case["a"]: case["mean_a"] for case in verdicts["C1-one"]["cases"]}
-    assert one["opponent=dribblers"] == 1.0 and one["opponent=long_ball"] == 1.0, one
+    assert one["opponent=long_ball"] == 1.0, one  # chasing the ball shows at once
     assert (out / "figure_s3_games.png").exists()
+    curve = games_curve(db)  # the same runs as a learning curve with Wilson intervals
+    assert curve.seeds == 2 and curve.max_plays == 5 and len(curve.models) == 4
+    assert curve.accuracy("long_ball (chase_ball)")[1] == one["opponent=long_ball"]
+    assert curve.accuracy("short_pass (hold)")[0] == 1.0  # before any set play: the prior's hold
