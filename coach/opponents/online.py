@@ -17,7 +17,7 @@ models (:func:`~coach.opponents.models.standard_models`, the formation for
 ``return_to_formation`` being the opponents' mean positions in ``play_on``
 so far).  Players turn before they run, so a model's pace is unknown: the
 posterior treats it as a nuisance parameter with a uniform prior over
-:data:`PACES` and sums it out (each model's likelihood of the set plays so
+:data:`~coach.opponents.recognition.PACES` and sums it out (each model's likelihood of the set plays so
 far is its mean over the paces; ``hold`` does not depend on it).  Also
 reported, for comparison: each model at its maximum-likelihood pace
 (:func:`~coach.opponents.recognition.fit_pace`'s choice, ``_fitted``) and at
@@ -44,12 +44,11 @@ from scipy.special import logsumexp
 
 from coach.opponents.models import standard_models
 from coach.opponents.reach import PlayerDynamics
+from coach.opponents.recognition import PACES
 from coach.opponents.setplay import SET_PLAY_MODES, SetPlay, observed_set_play
 from domains.soccer.params import ServerParams, split_params
-from mpades.agent import Agent, AgentSetup, ThinkContext
+from mpades.agent import Agent, ThinkContext
 
-#: the paces fitted (as :func:`coach.opponents.recognition.fit_pace`'s default), full pace first
-PACES = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2)
 MODEL_NAMES = ("hold", "chase_ball", "fall_back", "mark_nearest", "return_to_formation")
 
 
@@ -92,9 +91,6 @@ class RecognisingCoach(Agent):
         self.posterior_true: list[float] = []
         self.posterior: dict[str, float] = {}
         self.paces: dict[str, float] = {}
-
-    def setup(self, ctx: AgentSetup) -> None:
-        super().setup(ctx)
 
     # ---- sensing ----------------------------------------------------------------------------
     @property

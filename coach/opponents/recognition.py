@@ -128,8 +128,11 @@ def recognise(models: Sequence[MovementModel], plays: Iterable[SetPlay],
     return post
 
 
-def fit_pace(model: MovementModel, plays: Sequence[SetPlay],
-             paces: Sequence[float] = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2)
+#: the paces :func:`fit_pace` tries by default, full pace first
+PACES = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2)
+
+
+def fit_pace(model: MovementModel, plays: Sequence[SetPlay], paces: Sequence[float] = PACES
              ) -> MovementModel:
     """``model`` at the pace of ``paces`` that best explains ``plays`` (maximum likelihood).
 
