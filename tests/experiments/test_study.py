@@ -92,7 +92,7 @@ def _claim(**fields: object) -> list[dict]:
     ({"test": "bootstrap", "alpha": 0.01}, "'alpha' applies to test = \"welch\""),
     ({"confidence": 0.9}, "'confidence' applies to test = \"bootstrap\""),
     ({"test": "anova"},
-     "claims[0].test: Input should be 'welch', 'paired_t', 'wilcoxon' or 'bootstrap'"),
+     "claims[0].test: Input should be 'welch', 'paired_t', 'wilcoxon', 'bootstrap' or 'binomial'"),
 ])
 def test_bad_claims_are_named(claim: dict, needle: str) -> None:
     assert needle in _error(claims=_claim(**claim))
