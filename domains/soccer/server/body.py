@@ -55,6 +55,27 @@ _counts_in_order = operator.itemgetter(*(k for _, k in _BODY_COUNT_COLUMNS))
 _COLLISIONS = ((BALL_COLLIDE, "ball"), (PLAYER_COLLIDE, "player"), (POST_COLLIDE, "post"))
 
 
+_COLLISION_BITS = BALL_COLLIDE | PLAYER_COLLIDE | POST_COLLIDE
+#: texts of the part after the counts (arm, focus, tackle, collision, foul, focus point) by
+#: their values; cleared when it grows past _TAILS_MAX
+_TAILS: dict[tuple, str] = {}
+_TAILS_MAX = 4096
+
+
+def _tail_text(movable: int, expires: int, arm_dist: float, arm_dir: int, point_count: int,
+               target: int, attention_count: int, tackle: int, tackle_count: int, flags: int,
+               foul: int, card: str, fdist: float, fdir: float) -> str:
+    focus = "none" if target < 0 else f"{side_char(side_of(target))} {unum_of(target)}"
+    collided = "".join([f" ({name})" for bit, name in _COLLISIONS if flags & bit]) or " none"
+    return (f" (arm (movable {movable}) (expires {expires})"
+            f" (target {arm_dist:g} {arm_dir}) (count {point_count}))"
+            f" (focus (target {focus}) (count {attention_count}))"
+            f" (tackle (expires {tackle}) (count {tackle_count}))"
+            f" (collision{collided})"
+            f" (foul (charged {foul}) (card {card}))"
+            f" (focus_point {fdist:g} {fdir * RAD2DEG:g}))")
+
+
 def _head(x: float, y: float) -> float:
     return 0.0 if x == 0.0 and y == 0.0 else math.atan2(y, x)
 
@@ -132,21 +153,25 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
         speed_dir = int(normalize(_head(vx, vy) - body - neck) * RAD2DEG)
         head_angle = int(neck * RAD2DEG)
         card = "red" if red_l[i] else "yellow" if yellow_l[i] > 0 else "none"
-        collided = [name for bit, name in _COLLISIONS if flags & bit]
         if text is not None and text[i]:
-            focus = "none" if target < 0 else f"{side_char(side_of(target))} {unum_of(target)}"
+            # the tail after the counts rarely changes from one cycle to the next: cached
+            # (zeros keyed by their repr: -0.0 == 0.0 but prints differently)
+            fdist, fdir = fdist_l[i], fdir_l[i]
+            tail_values = (movable[i], expires[i], arm_dist, arm_dir, counts[C_POINTTO], target,
+                           counts[C_ATTENTIONTO], tackle_l[i], counts[C_TACKLE],
+                           flags & _COLLISION_BITS, foul_l[i], card, fdist, fdir)
+            tail_key = (*tail_values, arm_dist or repr(arm_dist), fdist or repr(fdist),
+                        fdir or repr(fdir))
+            tail = _TAILS.get(tail_key)
+            if tail is None:
+                tail = _TAILS[tail_key] = _tail_text(*tail_values)
+                if len(_TAILS) > _TAILS_MAX:
+                    _TAILS.clear()
             out.append(
                 f"(sense_body {t} (view_mode {quality} {width})"
                 f" (stamina {stamina_l[i]:g} {effort_l[i]:g} {capacity_l[i]:g})"
                 f" (speed {speed:g} {speed_dir}) (head_angle {head_angle})"
-                + _COUNTS_TEXT % _counts_in_order(counts)
-                + f" (arm (movable {movable[i]}) (expires {expires[i]})"
-                f" (target {arm_dist:g} {arm_dir}) (count {counts[C_POINTTO]}))"
-                f" (focus (target {focus}) (count {counts[C_ATTENTIONTO]}))"
-                f" (tackle (expires {tackle_l[i]}) (count {counts[C_TACKLE]}))"
-                f" (collision{''.join([' (' + c + ')' for c in collided]) or ' none'})"
-                f" (foul (charged {foul_l[i]}) (card {card}))"
-                f" (focus_point {fdist_l[i]:g} {fdir_l[i] * RAD2DEG:g}))")
+                + _COUNTS_TEXT % _counts_in_order(counts) + tail)
             continue
         out.append({
             "type": "sense_body",
@@ -166,7 +191,7 @@ def sense_bodies(params: ServerParams, state: GameState, players: list[int],
                       "unum": None if target < 0 else unum_of(target),
                       "count": counts[C_ATTENTIONTO]},
             "tackle": {"expires": tackle_l[i], "count": counts[C_TACKLE]},
-            "collision": collided,
+            "collision": [name for bit, name in _COLLISIONS if flags & bit],
             "foul": {"charged": foul_l[i], "card": card},
             "focus_point": {"dist": as_shown(fdist_l[i]), "dir": as_shown(fdir_l[i] * RAD2DEG)},
         })

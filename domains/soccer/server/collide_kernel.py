@@ -23,10 +23,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-#: the server's EPS (field.EPS)
-EPS = 1.0e-10
-BALL = 22
-N = 23
+from domains.soccer.server.field import EPS
+from domains.soccer.server.state import BALL, PLAYER_COLLIDE
+
+N = BALL + 1  # objects: the players, then the ball
 
 
 @njit(cache=True)
@@ -70,10 +70,15 @@ def _separate(ax: float, ay: float, bx: float, by: float, sum_size: float
 
 
 @njit(cache=True)
-def collide_rounds(pos: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_on: bool,
-                   catcher: int, xy: np.ndarray, start: np.ndarray, touches: np.ndarray,
-                   marks: np.ndarray) -> tuple[int, int]:
+def collide_rounds(pos: np.ndarray, vel: np.ndarray, flags: np.ndarray, limit2: np.ndarray,
+                   size: np.ndarray, play_on: bool, catcher: int, xy: np.ndarray,
+                   start: np.ndarray, touches: np.ndarray, marks: np.ndarray) -> tuple[int, int]:
     """Up to 10 collision rounds from ``pos`` (23, 2), the result in ``xy``.
+
+    When all rounds were done and nobody touched the ball (the referee has nothing
+    to hear), the result is also applied: ``pos = xy``, ``vel *= -0.1`` for every
+    object that collided, ``flags |= PLAYER_COLLIDE`` for players that collided
+    with players.  Otherwise the caller applies it.
 
     ``limit2[i, j]`` is the squared touching distance of players ``i < j``
     (column 22: player ``i`` and the ball), -1 where there is no pair; the
@@ -116,7 +121,7 @@ def collide_rounds(pos: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_o
                         balls[n_balls] = i
                         n_balls += 1
         if n_pairs == 0 and n_balls == 0:
-            return r, n_touches
+            break
         tx[:] = 0.0
         ty[:] = 0.0
         count[:] = 0  # from here: this round's proposals per object
@@ -166,7 +171,18 @@ def collide_rounds(pos: np.ndarray, limit2: np.ndarray, size: np.ndarray, play_o
             if count[k]:
                 xy[k, 0], xy[k, 1] = _divide(tx[k], ty[k], float(count[k]))
                 collided[k] = True
-    return 10, n_touches
+    else:
+        r = 10
+    if n_touches == 0 and r > 0:
+        pos[:, :] = xy
+        for k in range(N):
+            if collided[k]:
+                vel[k, 0] = vel[k, 0] * -0.1
+                vel[k, 1] = vel[k, 1] * -0.1
+        for k in range(N - 1):
+            if pushed[k]:
+                flags[k] |= PLAYER_COLLIDE
+    return r, n_touches
 
 
 def buffers() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -177,4 +193,5 @@ def buffers() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
 
 def warm_up() -> None:
     """Load (or compile) the kernel now, not at the game's first collision (about 0.3 s)."""
-    collide_rounds(np.zeros((N, 2)), np.full((N, N), -1.0), np.zeros(N), True, -1, *buffers())
+    collide_rounds(np.zeros((N, 2)), np.zeros((N, 2)), np.zeros(N - 1, dtype=np.int64),
+                   np.full((N, N), -1.0), np.zeros(N), True, -1, *buffers())

@@ -84,10 +84,10 @@ class Collisions:
             self._python_rounds(limit2, play_on, 10, marks[0], marks[1])
         else:
             xy, start, touches, marks = self._buffers
-            done, n_touches = collide_rounds(s.pos, limit2, self._size, play_on, s.ball_catcher,
-                                             xy, start, touches, marks)
-            if done == 0:
-                return
+            done, n_touches = collide_rounds(s.pos, s.vel, s.flags, limit2, self._size, play_on,
+                                             s.ball_catcher, xy, start, touches, marks)
+            if done >= 0 and n_touches == 0:
+                return  # nothing collided, or the kernel applied the result
             # the referee hears each touch as the server tells it: in player order, while
             # the positions are those the round started from
             last = -1
@@ -101,8 +101,9 @@ class Collisions:
             if done < 0:
                 self._python_rounds(limit2, play_on, 10 + done + 1, marks[0], marks[1])
         collided, pushed = marks
-        s.vel[collided] *= -0.1
-        s.flags[pushed[:N_PLAYERS]] |= PLAYER_COLLIDE
+        # (x * 1.0 is x: one multiplication instead of a masked update)
+        s.vel *= np.where(collided, -0.1, 1.0)[:, None]
+        s.flags |= pushed[:N_PLAYERS] * PLAYER_COLLIDE
 
     def _python_rounds(self, limit2: np.ndarray, play_on: bool, rounds: int,
                        collided: np.ndarray, pushed: np.ndarray) -> None:
