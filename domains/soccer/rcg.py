@@ -211,8 +211,8 @@ class RcgWriter:
         self._view_text = {(q, w, s): ("h " if q == QUALITY_HIGH else "l ") + visible_angle_text(va, w, s)
                            for q in (0, 1) for w in (0, 1, 2) for s in (False, True)}
         self._unconnected_view = "h " + visible_angle_text(va, VIEW_NORMAL, False)
-        # per player: type, x y vx vy body neck, focus dist dir, 4 stamina values, 12 counts
-        self._matrix = np.empty((N_PLAYERS, 25))
+        # per player: x y vx vy body neck, focus dist dir, 4 stamina values
+        self._matrix = np.empty((N_PLAYERS, 12))
         out = self._out
         out.write("ULG6\n")
         out.write(server_param_msg(server_params) + "\n")
@@ -250,20 +250,20 @@ class RcgWriter:
         """The ``(show ...)`` line of ``state`` (with its newline)."""
         enabled = state.enabled
         m = self._matrix
-        m[:, 0] = state.type_id
+        type_ids = state.type_id.tolist()
         en_col = enabled[:, None]
-        m[:, 1:3] = np.rint(np.where(en_col, state.pos[:N_PLAYERS], UNCONNECTED_POS) / PREC) * PREC
-        m[:, 3:5] = np.rint(np.where(en_col, state.vel[:N_PLAYERS], 0.0) / PREC) * PREC
-        m[:, 5] = np.rint(state.body_committed * 180.0 / math.pi / DPREC) * DPREC
-        m[:, 6] = np.rint(state.neck_committed * 180.0 / math.pi / DPREC) * DPREC
-        m[:, 7] = np.rint(state.focus_dist / PREC) * PREC
-        m[:, 8] = np.rint(state.focus_dir * 180.0 / math.pi / PREC) * PREC
-        m[:, 9] = state.stamina
-        m[:, 10] = state.effort
-        m[:, 11] = state.recovery
-        m[:, 12] = state.capacity
-        m[:, 13:25] = state.counts
+        m[:, 0:2] = np.rint(np.where(en_col, state.pos[:N_PLAYERS], UNCONNECTED_POS) / PREC) * PREC
+        m[:, 2:4] = np.rint(np.where(en_col, state.vel[:N_PLAYERS], 0.0) / PREC) * PREC
+        m[:, 4] = np.rint(state.body_committed * 180.0 / math.pi / DPREC) * DPREC
+        m[:, 5] = np.rint(state.neck_committed * 180.0 / math.pi / DPREC) * DPREC
+        m[:, 6] = np.rint(state.focus_dist / PREC) * PREC
+        m[:, 7] = np.rint(state.focus_dir * 180.0 / math.pi / PREC) * PREC
+        m[:, 8] = state.stamina
+        m[:, 9] = state.effort
+        m[:, 10] = state.recovery
+        m[:, 11] = state.capacity
         rows = m.tolist()
+        counts = state.counts.tolist()  # ints: %d prints them faster than floats
         flags = state.flags.tolist()
         att = np.where(enabled & (state.attention >= 0), state.attention, N_PLAYERS).tolist()
         quality, width, synch = state.view_quality.tolist(), state.view_width.tolist(), self.synch.tolist()
@@ -280,8 +280,8 @@ class RcgWriter:
                 arm = f" {quantize(ax, PREC):g} {quantize(ay, PREC):g}"
             view = view_text[(quality[i], width[i], synch[i])] if en[i] else self._unconnected_view
             f = flags[i]
-            values += (r[0], hex(f) if f else "0", *r[1:7], arm, view, *r[7:13], focus_text[att[i]],
-                       *r[13:25])
+            values += (type_ids[i], hex(f) if f else "0", *r[0:6], arm, view, *r[6:12],
+                       focus_text[att[i]], *counts[i])
         return _SHOW_FMT % tuple(values)
 
     def write_msg(self, time: int, text: str, board: int = MSG_BOARD) -> None:
