@@ -26,12 +26,12 @@ def normalize(a: float) -> float:
 
 
 def normalize_array(a: np.ndarray) -> np.ndarray:
-    """:func:`normalize`, element-wise (a new array; the wraps are masked in-place updates)."""
+    """:func:`normalize`, element-wise (a new array; the wraps are masked in-place ufuncs)."""
     big = np.abs(a) > TWO_PI
     if big.any():  # rare: sums of several angles
         a = np.where(big, np.fmod(a, TWO_PI), a)
     else:
         a = a.copy()
-    a[a < -math.pi] += TWO_PI
-    a[a > math.pi] -= TWO_PI
+    np.add(a, TWO_PI, out=a, where=a < -math.pi)
+    np.subtract(a, TWO_PI, out=a, where=a > math.pi)
     return a

@@ -358,9 +358,11 @@ class Vision:
         shown = seen | (exists & (d <= prm.visible_distance))
 
         # everything else only for the shown (viewer, object) pairs, viewer-major, object order
-        jj, oo = np.nonzero(shown)
-        dS, dxS, dyS = d[jj, oo], dx[jj, oo], dy[jj, oo]
-        qs = self._qstep[oo]
+        # (flat indices and take: several times faster than indexing with (jj, oo))
+        flat = np.flatnonzero(shown)
+        jj, oo = np.divmod(flat, N_OBJ)
+        dS, dxS, dyS = d.take(flat), dx.take(flat), dy.take(flat)
+        qs = self._qstep.take(oo)
         qd = np.exp(np.rint(np.log(dS + EPS) / qs) * qs)
         if s.focus_dist[v].any():  # focus point: pos + polar(focus_dist, face + focus_dir)
             fdir = normalize_array(face + s.focus_dir[v])
@@ -379,8 +381,9 @@ class Vision:
         obj_vel = np.zeros((N_OBJ, 2))
         obj_vel[I_BALL] = s.vel[BALL]
         obj_vel[I_P0:] = s.vel[:N_PLAYERS]
-        ovx = obj_vel[oo, 0] - s.vel[v[jj], 0]
-        ovy = obj_vel[oo, 1] - s.vel[v[jj], 1]
+        viewer_vel = s.vel[v]
+        ovx = obj_vel[:, 0].take(oo) - viewer_vel[:, 0].take(jj)
+        ovy = obj_vel[:, 1].take(oo) - viewer_vel[:, 1].take(jj)
         with np.errstate(invalid="ignore", divide="ignore"):
             ex, ey = dxS / dS, dyS / dS
             radial = ovx * ex + ovy * ey
@@ -430,9 +433,9 @@ class Vision:
         fixed = (prm.fixed_teamname_l or names[0], prm.fixed_teamname_r or names[1])
         own = [names[0]] * N_TEAM + [fixed[1]] * N_TEAM, [fixed[0]] * N_TEAM + [names[1]] * N_TEAM
         b = _Batch(
-            viewer=jj.tolist(), obj=oo.tolist(), seen=seen[jj, oo].tolist(), no_chg=no_chg.tolist(),
+            viewer=jj.tolist(), obj=oo.tolist(), seen=seen.take(flat).tolist(), no_chg=no_chg.tolist(),
             no_team=no_team.tolist(), dist=dist.tolist(),
-            dist_k=None if gauss.any() else k.astype(np.int64).tolist(), deg=np.rint(ang[jj, oo] * RAD2DEG).astype(np.int64).tolist(),
+            dist_k=None if gauss.any() else k.astype(np.int64).tolist(), deg=np.rint(ang.take(flat) * RAD2DEG).astype(np.int64).tolist(),
             dchg=dchg.tolist(), achg=achg.tolist(), body=rel_body.tolist(), head=rel_head.tolist(),
             point=point.tolist(), point_of=point_of.tolist(),
             action=["t" if t > 0 else "k" if kk >= 0 else None
@@ -493,15 +496,24 @@ class Vision:
         """The lines each viewer sees (``VisualSenderPlayerV1::sendLines``), as (name, dist, dir)."""
         L, W = PITCH_HALF_LENGTH, PITCH_HALF_WIDTH
         px, py = me[:, 0], me[:, 1]
-        normal = np.stack((np.where(px < -L, 0.0, math.pi),
-                           np.where(px > L, math.pi, 0.0),
-                           np.where(py < -W, math.pi * 0.5, -math.pi * 0.5),
-                           np.where(py > W, -math.pi * 0.5, math.pi * 0.5)), axis=1)
-        p2l = np.stack((-L - px, L - px, -W - py, W - py), axis=1)
+        nv = len(px)
+        # (columns filled in place: np.stack and np.concatenate cost more than the arithmetic)
+        normal = np.empty((nv, 4))
+        normal[:, 0] = np.where(px < -L, 0.0, math.pi)
+        normal[:, 1] = np.where(px > L, math.pi, 0.0)
+        normal[:, 2] = np.where(py < -W, math.pi * 0.5, -math.pi * 0.5)
+        normal[:, 3] = np.where(py > W, -math.pi * 0.5, math.pi * 0.5)
+        p2l = np.empty((nv, 4))
+        np.subtract(-L, px, out=p2l[:, 0])
+        np.subtract(L, px, out=p2l[:, 1])
+        np.subtract(-W, py, out=p2l[:, 2])
+        np.subtract(W, py, out=p2l[:, 3])
         sight = normalize_array(normal - face[:, None])
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             cross = p2l * np.tan(sight)
-            inter = np.concatenate(((py[:, None] - cross[:, :2]), (cross[:, 2:] + px[:, None])), axis=1)
+            inter = np.empty((nv, 4))
+            np.subtract(py[:, None], cross[:, :2], out=inter[:, :2])
+            np.add(cross[:, 2:], px[:, None], out=inter[:, 2:])
             ok = (np.abs(sight) < math.pi * 0.5) & (inter >= -_LINE_LIMITS) & (inter <= _LINE_LIMITS)
             qs = self.params.quantize_step_l
             kd = np.rint(np.exp(np.rint(np.log(np.abs(p2l / np.cos(sight)) + EPS) / qs) * qs) / 0.1)
