@@ -31,13 +31,14 @@ vectorised with numpy over every viewer due this cycle and all 78 objects
 The result is structured data (layout in :mod:`domains.soccer.protocol.parse`, the
 reference for agent authors) whose numbers are the values the text shows, so
 ``parse(render(see)) == see``; :mod:`domains.soccer.protocol.render` prints it.
+The dicts, or straight the text for text clients, are built from the numbers by
+:mod:`~domains.soccer.server.see_text`.
 The online coach's view is :mod:`~domains.soccer.server.global_view`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -47,14 +48,13 @@ from domains.soccer.protocol.render import as_shown
 from domains.soccer.server.angles import DEG2RAD, EPS, RAD2DEG, normalize, normalize_array
 from domains.soccer.server.body import arm_rel_dir, arm_state
 from domains.soccer.server.field import (
-    LANDMARK_IS_GOAL,
-    LANDMARK_NAMES,
     LANDMARK_POS,
     MAX_OBSERVATION_LENGTH,
     PITCH_HALF_LENGTH,
     PITCH_HALF_WIDTH,
 )
 from domains.soccer.server.global_view import global_view
+from domains.soccer.server.see_text import I_BALL, I_P0, N_LAND, N_OBJ, Batch, see_messages
 from domains.soccer.server.state import (
     BALL,
     C_CHANGE_FOCUS,
@@ -81,19 +81,11 @@ MAX_OBS = MAX_OBSERVATION_LENGTH
 #: half the minimum pointing noise, radians (calcPointDir)
 POINT_MIN_NOISE = 2.5 * DEG2RAD * 0.5
 
-N_LAND = len(LANDMARK_NAMES)
-I_BALL = N_LAND  # object column of the ball
-I_P0 = N_LAND + 1  # object column of player index 0
-N_OBJ = N_LAND + 1 + N_PLAYERS
-
 #: synch-see interval (cycles) and visible-angle factor by view width (Player::synch_see)
 SYNCH_INTERVAL = {VIEW_NARROW: 1, VIEW_NORMAL: 2, VIEW_WIDE: 3}
 SYNCH_ANGLE_FACTOR = {VIEW_NARROW: 2.0 / 3.0, VIEW_NORMAL: 4.0 / 3.0, VIEW_WIDE: 6.0 / 3.0}
 WIDTH_BY_NAME = {name: k for k, name in enumerate(VIEW_WIDTH_NAMES)}
 
-_BEHIND_NAMES = tuple("G" if g else "F" for g in LANDMARK_IS_GOAL) + ("B",) + ("P",) * N_PLAYERS
-
-_NAMES = LANDMARK_NAMES + ("b",)
 _LINE_NAMES = ("l l", "l r", "l t", "l b")
 _LINE_LIMITS = np.array([PITCH_HALF_WIDTH, PITCH_HALF_WIDTH, PITCH_HALF_LENGTH, PITCH_HALF_LENGTH])
 
@@ -106,117 +98,6 @@ def _decide(p: np.ndarray, u: np.ndarray) -> np.ndarray:
 def _g6(values: np.ndarray) -> list[float]:
     """Each value rounded to the 6 significant digits ``%g`` prints."""
     return [as_shown(v) for v in values.tolist()]
-
-
-@dataclass
-class _Batch:
-    """The shown (viewer, object) pairs of one batch as Python lists, for building the dicts."""
-
-    viewer: list[int]
-    obj: list[int]
-    seen: list[bool]
-    no_chg: list[bool]
-    no_team: list[bool]
-    dist: list[float]
-    dist_k: list[int] | None  # dist as whole 0.1 m (None for Gaussian sees)
-    deg: list[int]
-    dchg: list[float]
-    achg: list[float]
-    body: list[int]
-    head: list[int]
-    point: list[int]
-    point_of: list[bool]
-    action: list[str | None]  # per player
-    goalie: list[bool]  # per player
-    teams: list[list[str | None]]  # per viewer, per player: the team name it sees
-
-
-def _assemble(b: _Batch, nv: int) -> list[list[dict[str, Any]]]:
-    """Each viewer's objects (flags, ball, players; the lines are added by the caller)."""
-    rows: list[list[dict[str, Any]]] = [[] for _ in range(nv)]
-    action, goalie, teams = b.action, b.goalie, b.teams
-    for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, body, head, point, point_of in zip(
-            b.viewer, b.obj, b.seen, b.no_chg, b.no_team, b.dist, b.deg, b.dchg, b.achg, b.body,
-            b.head, b.point, b.point_of, strict=True):
-        if not seen:
-            rows[j].append({"name": _BEHIND_NAMES[o], "dist": dist, "dir": deg,
-                            "dist_chg": None, "dir_chg": None})
-        elif o < I_P0:
-            if no_chg:
-                rows[j].append({"name": _NAMES[o], "dist": dist, "dir": deg, "dist_chg": None, "dir_chg": None})
-            else:
-                rows[j].append({"name": _NAMES[o], "dist": dist, "dir": deg, "dist_chg": dchg, "dir_chg": achg})
-        elif no_team:
-            rows[j].append({"name": "p", "team": None, "unum": None, "goalie": False, "dist": dist,
-                            "dir": deg, "dist_chg": None, "dir_chg": None, "body": None, "head": None,
-                            "point": None, "action": None})
-        else:
-            p = o - I_P0
-            if no_chg:
-                rows[j].append({"name": "p", "team": teams[j][p], "unum": None, "goalie": False,
-                                "dist": dist, "dir": deg, "dist_chg": None, "dir_chg": None,
-                                "body": None, "head": None, "point": point if point_of else None,
-                                "action": action[p]})
-            else:
-                rows[j].append({"name": "p", "team": teams[j][p], "unum": p % N_TEAM + 1,
-                                "goalie": goalie[p], "dist": dist, "dir": deg, "dist_chg": dchg,
-                                "dir_chg": achg, "body": body, "head": head,
-                                "point": point if point_of else None, "action": action[p]})
-    return rows
-
-
-#: the text of each shown distance k * 0.1 m (k < 1300 covers every seen object) and direction
-_DIST_TEXT = tuple(format(k / 10.0, "g") for k in range(1300))
-_DEG_TEXT = tuple(str(d) for d in range(-180, 181))
-_SEEN_HEAD = tuple(f"(({name}) " for name in _NAMES)
-_BEHIND_HEAD = tuple(f"(({name}) " for name in _BEHIND_NAMES)
-
-
-def _dist_texts(b: _Batch) -> list[str]:
-    """``%g`` of each shown distance; from the table when all are whole numbers of 0.1 m."""
-    if b.dist_k is not None and (not b.dist_k or max(b.dist_k) < len(_DIST_TEXT)):
-        return [_DIST_TEXT[k] for k in b.dist_k]
-    return [format(x, "g") for x in b.dist]
-
-
-def _assemble_text(b: _Batch, nv: int) -> list[list[str]]:
-    """Each viewer's objects as the text :func:`~domains.soccer.protocol.render.render` prints
-    for :func:`_assemble`'s dicts, built straight from the batch (text clients skip the dicts)."""
-    rows: list[list[str]] = [[] for _ in range(nv)]
-    action, goalie, teams = b.action, b.goalie, b.teams
-    dist_text = _dist_texts(b)
-    deg_text = [_DEG_TEXT[d + 180] for d in b.deg]  # rint of a normalised angle: in [-180, 180]
-    for j, o, seen, no_chg, no_team, dist, deg, dchg, achg, n in zip(
-            b.viewer, b.obj, b.seen, b.no_chg, b.no_team, dist_text, deg_text, b.dchg, b.achg,
-            range(len(dist_text)), strict=True):
-        if not seen:
-            rows[j].append(f"{_BEHIND_HEAD[o]}{dist} {deg})")
-        elif o < I_P0:
-            if no_chg:
-                rows[j].append(f"{_SEEN_HEAD[o]}{dist} {deg})")
-            else:
-                rows[j].append(f"{_SEEN_HEAD[o]}{dist} {deg} {dchg:g} {achg:g})")
-        elif no_team:
-            rows[j].append(f"((p) {dist} {deg})")
-        else:
-            p = o - I_P0
-            if no_chg:
-                text = f'((p "{teams[j][p]}") {dist} {deg}'
-            else:
-                goalie_word = " goalie" if goalie[p] else ""
-                text = (f'((p "{teams[j][p]}" {p % N_TEAM + 1}{goalie_word}) {dist} {deg}'
-                        f" {dchg:g} {achg:g} {b.body[n]} {b.head[n]}")
-            if b.point_of[n]:
-                text += f" {b.point[n]}"
-            if action[p] is not None:
-                text += " " + action[p]
-            rows[j].append(text + ")")
-    return rows
-
-
-def _line_dicts(lines: list[tuple[str, float, int]]) -> list[dict[str, Any]]:
-    return [{"name": name, "dist": dist, "dir": deg, "dist_chg": None, "dir_chg": None}
-            for name, dist, deg in lines]
 
 
 class Vision:
@@ -432,7 +313,7 @@ class Vision:
         names = s.team_names
         fixed = (prm.fixed_teamname_l or names[0], prm.fixed_teamname_r or names[1])
         own = [names[0]] * N_TEAM + [fixed[1]] * N_TEAM, [fixed[0]] * N_TEAM + [names[1]] * N_TEAM
-        b = _Batch(
+        b = Batch(
             viewer=jj.tolist(), obj=oo.tolist(), seen=seen.take(flat).tolist(), no_chg=no_chg.tolist(),
             no_team=no_team.tolist(), dist=dist.tolist(),
             dist_k=None if gauss.any() else k.astype(np.int64).tolist(), deg=np.rint(ang.take(flat) * RAD2DEG).astype(np.int64).tolist(),
@@ -443,23 +324,7 @@ class Vision:
             goalie=s.goalie.tolist(),
             teams=[own[0] if SIDES[i] == LEFT else own[1] for i in v.tolist()],
         )
-        lines = self._lines(me, face)
-        if not as_text or not any(as_text):
-            return [{"type": "see", "time": s.time, "objects": row + _line_dicts(row_lines)}
-                    for row, row_lines in zip(_assemble(b, nv), lines, strict=True)]
-        texts = _assemble_text(b, nv)
-        dicts = _assemble(b, nv) if not all(as_text) else None
-        out: list[dict[str, Any] | str] = []
-        for j, row_lines in enumerate(lines):
-            if as_text[j]:
-                parts = texts[j]
-                parts.extend([f"(({name}) {dist:g} {deg})" for name, dist, deg in row_lines])
-                out.append(" ".join([f"(see {s.time}", *parts]) + ")")
-            else:
-                assert dicts is not None
-                out.append({"type": "see", "time": s.time,
-                            "objects": dicts[j] + _line_dicts(row_lines)})
-        return out
+        return see_messages(b, nv, self._lines(me, face), s.time, as_text)
 
     def _gaussian(self, rows, oo, d, f, radial, noisy, dist, dchg):
         """Gaussian see (v19 ``(gaussian_see)``) for the pairs ``rows``: distance
