@@ -19,13 +19,17 @@ import pytest
 from .helpers import MPADES, ROOT, mpades, write_study
 
 RUNS = 16
-# Each run takes a few tenths of a second, so a sweep lasts long enough to interrupt.
+# Each run is paced to last at least 1.5 s of wall time (20 simulated seconds at
+# realtime 13.3), so the sweep lasts at least 12 s however fast the machine is:
+# the test cannot miss the moment to interrupt because a loaded machine starved it
+# while the runs went by, and pacing (sleep) costs little CPU.
 SLOW = f"""
 name = "slow"
 domain = "bench"
 seeds = {RUNS // 2}
 [base]
-end_time = 80000
+end_time = 20000
+realtime = 13.3
 [[base.agents]]
 name = "thinker"
 type = "experiments.bench_agents:JitterAgent"
