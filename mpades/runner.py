@@ -15,7 +15,9 @@ import os
 import shutil
 import signal
 import tempfile
-from collections.abc import Callable
+import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -112,7 +114,38 @@ def build(config: RunConfig, source: str = "<config>") -> Prepared:
     return Prepared(config, world, entries)
 
 
-_INTERRUPTS = {signal.SIGINT, signal.SIGTERM}
+_INTERRUPTS = (signal.SIGINT, signal.SIGTERM)
+
+
+@contextmanager
+def _interrupts_held() -> Iterator[None]:
+    """Ctrl-C and SIGTERM arriving inside the block take effect when it ends.
+
+    Blocking the signals with ``pthread_sigmask`` is not enough: it masks them
+    for the calling thread only, and a process with other native threads (a
+    BLAS pool, say) has the signal delivered to one of those, after which
+    Python runs the handler in the main thread anyway, inside the block.  So
+    the block swaps in handlers that only note the signal, then restores the
+    old ones and hands them what arrived.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield  # only the main thread runs signal handlers
+        return
+    arrived: list[tuple[int, Any]] = []
+    old = {signum: signal.signal(signum, lambda n, f: arrived.append((n, f)))
+           for signum in _INTERRUPTS}
+    try:
+        yield
+    finally:
+        for signum, handler in old.items():
+            signal.signal(signum, handler if handler is not None else signal.SIG_DFL)
+        if arrived:
+            signum, frame = arrived[0]
+            handler = old[signum]
+            if callable(handler):
+                handler(signum, frame)  # Python's Ctrl-C handler, or the CLI's SIGTERM one
+            elif handler in (signal.SIG_DFL, None):
+                signal.raise_signal(signum)  # the default action, now that it is restored
 
 
 class _TraceRecorder(Recorder):
@@ -120,8 +153,9 @@ class _TraceRecorder(Recorder):
 
     Ctrl-C or SIGTERM raise in the main thread between any two bytecodes; one
     arriving inside a flush would leave the digest, the trace file and the
-    buffer disagreeing.  Here the signals wait (blocked) until the flush is
-    done, and ``lines`` counts what was flushed, for the footer.
+    buffer disagreeing (the footer counting lines the file lacks).  Here they
+    are held until the flush is done, and ``lines`` counts what was flushed,
+    for the footer.
     """
 
     def __init__(self) -> None:
@@ -131,12 +165,9 @@ class _TraceRecorder(Recorder):
     def flush(self) -> None:
         if not self.buffer:
             return
-        old = signal.pthread_sigmask(signal.SIG_BLOCK, _INTERRUPTS)
-        try:
+        with _interrupts_held():
             self.lines += len(self.buffer)
             super().flush()
-        finally:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 class _Staging:

@@ -383,3 +383,36 @@ def test_writes_never_follow_a_symlink_planted_in_the_output_folder(tmp_path):
     assert not (out / "summary.json").is_symlink()
     assert json.loads((out / "summary.json").read_text())["status"] == "ok"
     assert verify_trace(out).intact
+
+
+def test_an_interrupt_inside_a_trace_flush_takes_effect_after_it(monkeypatch):
+    """A SIGTERM (or Ctrl-C) that arrives while the trace recorder flushes is held until the
+    chunk is hashed, counted and written: the footer never counts lines the file lacks.
+    (Masking the signal in the main thread is not enough: with other native threads, a
+    BLAS pool say, the signal is delivered to one of those and Python still runs the
+    handler in the main thread, inside the flush; that once left a trace 4096 lines short.)"""
+    import io
+
+    from mpades import runner
+    from mpades.canonical import Recorder
+    from mpades.cli import Terminated, _on_sigterm
+
+    old = signal.signal(signal.SIGTERM, _on_sigterm)
+    flushed = Recorder.flush
+
+    def flush_with_a_signal_inside(self):
+        os.kill(os.getpid(), signal.SIGTERM)  # delivered now; its handler must wait
+        time.sleep(0.05)
+        flushed(self)
+
+    monkeypatch.setattr(Recorder, "flush", flush_with_a_signal_inside)
+    recorder = runner._TraceRecorder()
+    out = io.BytesIO()
+    recorder.attach(out)
+    recorder.buffer.extend([f"{i}\n" for i in range(10)])
+    try:
+        with pytest.raises(Terminated):
+            recorder.flush()
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    assert recorder.lines == 10 and out.getvalue().count(b"\n") == 10 and not recorder.buffer
