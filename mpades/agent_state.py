@@ -10,7 +10,7 @@ import numpy as np
 
 from mpades.agent import Agent, ThinkContext
 from mpades.canonical import encode
-from mpades.think import DeclaredClock, ThinkClock
+from mpades.think import DeclaredClock, ReplayError, ThinkClock
 
 if TYPE_CHECKING:
     from mpades.hosts import Host
@@ -21,6 +21,11 @@ PENDING_POLICIES = ("queue", "latest")
 #: ``external``: agents reached by a host the program running the engine provides
 #: (``Engine(hosts={"external": host})``), e.g. a network server's remote clients
 HOST_KINDS = ("inprocess", "subprocess", "ray", "external")
+
+#: ``AgentState.busy_until`` while a cycle's result is outstanding, and once the agent
+#: is lost: later than any tick, so "is it free at t" is one comparison.
+THINKING = 1 << 62
+LOST = THINKING + 1
 
 
 @dataclass
@@ -75,8 +80,8 @@ class CycleResult(ThinkContext):
     and set ``ready`` when they have.
     """
 
-    __slots__ = ("serial", "deadline", "total", "cpu_ns", "error", "traceback", "ready",
-                 "tail_total", "tail_offset", "tail")
+    __slots__ = ("serial", "deadline", "total", "cpu_ns", "error", "traceback", "replay_error",
+                 "ready", "tail_total", "tail_offsets", "tail")
 
     def __init__(self, agent: str, rng: np.random.Generator) -> None:
         super().__init__(agent, rng, None)
@@ -86,9 +91,12 @@ class CycleResult(ThinkContext):
         self.cpu_ns = 0
         self.error: str | None = None  # set when the cycle failed: the agent is lost
         self.traceback: str | None = None  # the agent's, when it crashed
+        # a replayed cycle that differs from its record: the run fails if it is applied
+        self.replay_error: ReplayError | None = None
         self.ready = True  # False while a host still owes the result
-        # the think line's tail for (tail_total, tail_offset), of a one-action cycle
-        self.tail_total = self.tail_offset = -1
+        # the think line's tail of the last cycle without wake-ups: its total and offsets
+        self.tail_total = -1
+        self.tail_offsets: list[int] = []
         self.tail = ""
 
 
@@ -137,7 +145,7 @@ class AgentState:
 
     __slots__ = (
         "name", "trace_name", "index", "entry", "agent", "ctx", "clock", "declared", "host",
-        "keep_latest", "thinking", "busy_until", "waiting", "end_scheduled", "lost", "cycle",
+        "keep_latest", "busy_until", "waiting", "end_scheduled", "lost", "cycle",
         "stale_deadlines", "report",
     )
 
@@ -154,14 +162,20 @@ class AgentState:
         entry.clock.bind(self.ctx)
         self.report = AgentReport()
         self.keep_latest = entry.pending == "latest"
-        self.thinking = False  # a cycle has started and its result is not yet applied
-        self.busy_until = -1  # the end of the last applied cycle
+        # the end of the last applied cycle; THINKING from a cycle's start until its
+        # result is applied, LOST once the agent is lost
+        self.busy_until = -1
         # sensations (and wake-ups) that arrived while busy: (sensation, woken, sent)
         self.waiting: deque[tuple[Any, bool, int]] = deque()
         self.end_scheduled = False  # a think_end event is queued for busy_until
         self.lost: str | None = None
         # deadlines of cycles applied early, whose apply-queue entries are still queued
         self.stale_deadlines: list[int] = []
+
+    @property
+    def thinking(self) -> bool:
+        """A cycle has started and its result is not yet applied."""
+        return self.busy_until == THINKING
 
     @property
     def host_kind(self) -> str:

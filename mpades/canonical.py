@@ -103,27 +103,31 @@ def encode(obj: Any) -> str:
 class Recorder:
     """Collects canonical event lines into a SHA-256 digest and, optionally, a trace.
 
-    Lines are buffered and flushed in chunks: hashing one large string is far
-    cheaper than hashing many small ones, and the digest is the same.
+    ``buffer`` holds the lines not yet hashed, each ending in ``\\n``; the engine
+    appends to it directly.  Lines are flushed in chunks: hashing one large
+    string is far cheaper than hashing many small ones (and joining lines that
+    already end in a newline cheaper than joining with one), and the digest is
+    the same.  The trace, if any, is written the bytes that were hashed.
     """
 
     __slots__ = ("buffer", "_hash", "_out", "_chunk")
 
-    def __init__(self, out: IO[str] | None = None, chunk: int = 4096) -> None:
+    def __init__(self, out: IO[bytes] | None = None, chunk: int = 4096) -> None:
         self.buffer: list[str] = []
         self._hash = hashlib.sha256()
         self._out = out
         self._chunk = chunk
 
     def add(self, line: str) -> None:
-        """Record one event line (no trailing newline)."""
+        """Record one event line (without its newline)."""
         buf = self.buffer
-        buf.append(line)
+        buf.append(line + "\n")
         if len(buf) >= self._chunk:
             self.flush()
 
-    def attach(self, out: IO[str]) -> None:
-        """Also write every line to ``out`` from now on (before any line is recorded)."""
+    def attach(self, out: IO[bytes]) -> None:
+        """Also write every line to ``out`` (binary) from now on (before any line is
+        recorded)."""
         self._out = out
 
     def maybe_flush(self) -> None:
@@ -136,12 +140,11 @@ class Recorder:
         buf = self.buffer
         if not buf:
             return
-        buf.append("")  # the last line's newline, without copying the text again
-        text = "\n".join(buf)
+        data = "".join(buf).encode()
         buf.clear()
-        self._hash.update(text.encode())
+        self._hash.update(data)
         if self._out is not None:
-            self._out.write(text)
+            self._out.write(data)
 
     def hexdigest(self) -> str:
         """The digest of all lines recorded so far."""

@@ -28,7 +28,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
 from mpades.agent import action_error
-from mpades.agent_state import AgentState, CycleResult
+from mpades.agent_state import LOST, THINKING, AgentState, CycleResult
 from mpades.canonical import JSON_ATOMS, NotJSONError, encode, to_json
 from mpades.events import RANK_ACT, RANK_APPLY, RANK_THINK_END, RANK_TIMER, EventQueue
 from mpades.think import ReplayError
@@ -64,9 +64,6 @@ class AgentCycles:
             if type(world).action_latency is WorldModel.action_latency
             else None
         )
-        # the open act batch at _act_time: its items are agent, action, agent, action, ...
-        self._act_time = -1
-        self._act_items: list[Any] = []
 
     # ---- event handlers: each takes a whole batch ---------------------------------
 
@@ -92,7 +89,7 @@ class AgentCycles:
         """A sensation (or a wake-up) for an agent that may be busy."""
         if st.lost is not None:
             return
-        if st.thinking:  # its next event is here: the result is needed now
+        if st.busy_until == THINKING:  # its next event is here: the result is needed now
             self.apply(None, (st,))
             if st.lost is not None:
                 return
@@ -135,13 +132,14 @@ class AgentCycles:
         """
         if deadline is None:
             deadline = t + self._min_act_latency
-        due = self._queue.batch(deadline, RANK_APPLY)
+        add_due = self._queue.batch(deadline, RANK_APPLY).append
         for st, s in arrivals:
-            if if_idle and (st.thinking or t < st.busy_until or st.waiting or st.lost is not None):
+            # busy_until is later than t while it thinks and once it is lost, too
+            if if_idle and (t < st.busy_until or st.waiting):
                 self._arrive(st, t, s, woken, sent)
                 continue
-            due.append(st)
-            st.thinking = True
+            add_due(st)
+            st.busy_until = THINKING
             cycle = st.cycle  # the agent's context too
             cycle.now = t
             cycle.deadline = deadline
@@ -164,8 +162,11 @@ class AgentCycles:
                     cycle.total, cycle.cpu_ns = clock.end()
                 if returned is not None and st.report.returned is None:
                     st.report.returned = type(returned).__name__  # a Gym habit: act via ctx
-            except ReplayError:
-                raise
+            except ReplayError as exc:
+                # Raised if the cycle is applied: one that never is (it starts within
+                # min_act of the end) has no think record, and needs none.
+                cycle.error = str(exc)
+                cycle.replay_error = exc
             except Exception as exc:  # an agent's crash loses the agent, not the run
                 cycle.error = f"crashed: {type(exc).__name__}: {exc}"
                 cycle.traceback = short_traceback(exc)
@@ -189,8 +190,13 @@ class AgentCycles:
         """
         rec = self._recorder
         record = rec.buffer.append if rec is not None else None
-        think_start, think_head = -1, ""  # the cycles of one batch mostly share a start
-        self._act_time = -1  # the act batch last scheduled into (see _schedule_actions)
+        parse = self._world.parse_action
+        latency = self._fixed_act_latency
+        open_batch = self._queue.batch
+        # The cycles of one batch mostly share a start, and act at one time: the think
+        # line's head and the act batch are kept from one cycle to the next.
+        think_start, think_head = -1, ""
+        act_time, act_items = -1, []
         applied = 0
         try:
             for st in due:
@@ -199,12 +205,13 @@ class AgentCycles:
                 cycle = st.cycle
                 if not cycle.ready:
                     st.host.collect(st)
-                st.thinking = False
                 actions = cycle.actions
                 # Actions are JSON data, as they are from every host (one test for one action).
                 if actions and (type(actions[0]) not in JSON_ATOMS or len(actions) > 1):
                     self._make_plain(cycle)
                 if cycle.error is not None:
+                    if cycle.replay_error is not None:  # a replayed run that differs fails
+                        raise cycle.replay_error
                     st.report.traceback = cycle.traceback
                     self._lose(st, cycle.error)
                     continue
@@ -221,9 +228,29 @@ class AgentCycles:
                     if cycle.now != think_start:
                         think_start = cycle.now
                         think_head = f'[{think_start},"think",'
-                    record(think_head + self._think_line_tail(st, cycle))
-                if actions:
-                    self._schedule_actions(st, cycle)
+                    if (cycle.total != cycle.tail_total or cycle.offsets != cycle.tail_offsets
+                            or cycle.wakes):  # else the last cycle's tail holds
+                        self._format_think_tail(st, cycle)
+                    record(think_head + cycle.tail)
+                if actions:  # each at its stamp plus its act latency; a refused one is rejected
+                    start, offsets = cycle.now, cycle.offsets
+                    i = 0  # a counter, not zip or range: they cost more than one action's work
+                    for raw in actions:
+                        try:
+                            action = parse(st.name, raw)
+                        except ActionError as exc:
+                            self._reject(st, start + offsets[i], exc)
+                        else:
+                            at = start + offsets[i] + (latency if latency is not None
+                                                       else self._action_latency(st, action))
+                            if at != act_time:
+                                act_time, act_items = at, open_batch(at, RANK_ACT)
+                            act_items.append(st)
+                            act_items.append(action)
+                        i += 1
+                    report.actions += i
+                    actions.clear()
+                    offsets.clear()
                 if cycle.wakes:
                     self._schedule_wakes(st, cycle)
                 st.busy_until = cycle.now + cycle.total
@@ -261,50 +288,22 @@ class AgentCycles:
             cycle.error = action_error(actions)
 
     @staticmethod
-    def _think_line_tail(st: AgentState, cycle: CycleResult) -> str:
-        """The canonical ``think`` line of a cycle after its ``[start,"think",``: agent,
-        think ticks, action offsets, wake-ups.
+    def _format_think_tail(st: AgentState, cycle: CycleResult) -> None:
+        """Set ``cycle.tail``, the canonical ``think`` line of the cycle after its
+        ``[start,"think",``: agent, think ticks, action offsets, wake-ups.
 
-        A one-action cycle's tail repeats cycle after cycle; it is formatted once
-        and kept until the think ticks or the offset change.
+        Most agents' tails repeat cycle after cycle; one without wake-ups is kept
+        with its think ticks and offsets (``tail_total``, ``tail_offsets``) until
+        they change.
         """
-        offsets = cycle.offsets
-        if len(offsets) == 1 and not cycle.wakes:
-            total, offset = cycle.total, offsets[0]
-            if total != cycle.tail_total or offset != cycle.tail_offset:
-                cycle.tail_total, cycle.tail_offset = total, offset
-                cycle.tail = f"{st.trace_name},{total},[{offset}],[]]"
-            return cycle.tail
-        return (f'{st.trace_name},{cycle.total},[{",".join(map(str, offsets))}],'
-                f'[{",".join(map(str, cycle.wakes))}]]')
-
-    def _schedule_actions(self, st: AgentState, cycle: CycleResult) -> None:
-        """Parse each of the cycle's actions and schedule it at its stamp plus its act
-        latency (a refused one is recorded as rejected); the cycle's lists are emptied."""
-        world = self._world
-        latency = self._fixed_act_latency
-        name = st.name
-        start = cycle.now
-        actions, offsets = cycle.actions, cycle.offsets
-        i = 0  # a counter, not zip or range: they cost more than a one-action cycle's work
-        for raw in actions:
-            try:
-                action = world.parse_action(name, raw)
-            except ActionError as exc:
-                self._reject(st, start + offsets[i], exc)
-            else:
-                at = start + offsets[i] + (latency if latency is not None
-                                           else self._action_latency(name, action))
-                if at != self._act_time:  # the cycles of a batch mostly act at one time
-                    self._act_time = at
-                    self._act_items = self._queue.batch(at, RANK_ACT)
-                items = self._act_items
-                items.append(st)
-                items.append(action)
-            i += 1
-        st.report.actions += len(actions)
-        actions.clear()
-        offsets.clear()
+        offsets, wakes = cycle.offsets, cycle.wakes
+        cycle.tail = (f'{st.trace_name},{cycle.total},[{",".join(map(str, offsets))}],'
+                      f'[{",".join(map(str, wakes))}]]\n')
+        if wakes:
+            cycle.tail_total = -1
+        else:
+            cycle.tail_total = cycle.total
+            cycle.tail_offsets[:] = offsets
 
     def _reject(self, st: AgentState, t: int, exc: ActionError) -> None:
         """``parse_action`` refused an action stamped ``t``: count and record it."""
@@ -316,8 +315,9 @@ class AgentCycles:
         if self._recorder is not None:
             self._recorder.add(f'[{t},"reject",{st.trace_name},{encode(str(exc))}]')
 
-    def _action_latency(self, name: str, action: Any) -> int:
+    def _action_latency(self, st: AgentState, action: Any) -> int:
         """The world's latency for this action, checked against its declared minimum."""
+        name = st.name
         latency = self._world.action_latency(name, action)
         if latency < self._min_act_latency:
             raise LatencyError(
@@ -348,6 +348,7 @@ class AgentCycles:
             return
         engine = self._engine
         st.lost = reason
+        st.busy_until = LOST
         st.waiting.clear()
         engine.lost[st.name] = reason
         engine.events += 1

@@ -328,9 +328,8 @@ class Engine:
             return
         record = rec.buffer.append
         head = f'[{t},"act",'
-        for st, action in zip(pairs, pairs, strict=True):
-            text = action if type(action) is int else encode(action)  # an int is its text
-            record(f"{head}{st.trace_name},{text}]")
+        for st, action in zip(pairs, pairs, strict=True):  # an int is its own canonical text
+            record(f"{head}{st.trace_name},{action if type(action) is int else encode(action)}]\n")
             realize(st.name, action, t)
         rec.maybe_flush()
 
@@ -367,7 +366,7 @@ class Engine:
                 if kind is not int and kind not in JSON_ATOMS:  # every host gets plain data
                     s = self._plain(s, f"sense({st.name!r}, {t})")
                 if record is not None:  # an int is its own canonical text
-                    record(f"{head}{st.trace_name},{s if kind is int else encode(s)}]")
+                    record(f"{head}{st.trace_name},{s if kind is int else encode(s)}]\n")
                 add_agent(st)
                 add_sensation(s)
         if sensed:

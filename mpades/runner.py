@@ -302,7 +302,7 @@ def _run_set_up(config: RunConfig, prepared: Prepared, engine: Engine,
     writer = None
     if want_trace:
         assert stage is not None and recorder is not None
-        writer = TraceWriter((stage.path / TRACE_FILE).open("x", encoding="utf-8"), {
+        writer = TraceWriter((stage.path / TRACE_FILE).open("xb"), {
             "mpades": mpades.__version__,
             "config": config.model_dump(mode="json"),
             "seed": config.seed,

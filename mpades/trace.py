@@ -63,18 +63,22 @@ def seal_of(header_line: str, footer: dict[str, Any]) -> str:
 
 
 class TraceWriter:
-    """Writes one trace: the header now, the events through a recorder, then the footer."""
+    """Writes one trace: the header now, the events through a recorder, then the footer.
 
-    def __init__(self, out: IO[str], header: dict[str, Any]) -> None:
+    ``out`` is a binary file: the recorder writes the event lines' bytes as it
+    hashed them, without encoding them again.
+    """
+
+    def __init__(self, out: IO[bytes], header: dict[str, Any]) -> None:
         self.out = out
         self.header_line = encode({"mpades_trace": TRACE_VERSION, **header})
-        out.write(self.header_line + "\n")
+        out.write(f"{self.header_line}\n".encode())
 
     def footer(self, footer: dict[str, Any]) -> None:
         """Write the sealed footer line and close the file."""
         record = {"footer": True, **footer}
         record["seal"] = seal_of(self.header_line, record)
-        self.out.write(encode(record) + "\n")
+        self.out.write(f"{encode(record)}\n".encode())
         self.out.close()
 
 

@@ -281,13 +281,27 @@ def test_profile_shows_agent_names_as_text_not_markup(tmp_path, capsys):
 
 # ---- 11. SIGTERM is handled like SIGINT ------------------------------------------------
 
+def wait_for_first_events(folder: Path, proc: subprocess.Popen, timeout: float = 120.0) -> None:
+    """Until the run writing into ``folder/out`` has event lines in its staged trace on
+    disk: it is in the event loop, with its signal handlers in place."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        for trace in folder.glob(f".out.*.partial/{TRACE_FILE}"):
+            with trace.open("rb") as f:
+                if f.readline().endswith(b"\n") and f.readline():  # the header, then events
+                    return
+        assert proc.poll() is None, "the run ended before it wrote any event"
+        time.sleep(0.05)
+    raise AssertionError(f"no event written within {timeout} s")
+
+
 def test_sigterm_writes_the_summary_and_the_trace_footer(tmp_path):
     config = tmp_path / "long.toml"
     config.write_text(BENCH.replace("end_time = 300", "end_time = 900_000_000_000"))
     out = tmp_path / "out"
     proc = subprocess.Popen([*MPADES, "run", str(config), "--out", str(out)], cwd=ROOT,
                             stderr=subprocess.PIPE, text=True)
-    time.sleep(3)  # well into the event loop
+    wait_for_first_events(tmp_path, proc)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 143, err

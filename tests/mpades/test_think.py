@@ -100,6 +100,21 @@ def test_replay_reproduces_a_measured_run_exactly(tmp_path):
     assert sum(r.total for r in records["burn-0"]) == measured["think"]["burn-0"]["total_ticks"]
 
 
+def test_replay_of_a_run_whose_last_cycle_starts_too_late_to_be_applied(tmp_path):
+    """Sensed at 300, each agent starts a cycle at 301 (sense latency 1) whose result is
+    due at 302 (min_act 1), after the end: it is never applied, so the trace has no
+    think record of it, and the replay must not need one."""
+    # 0.5 ms of CPU a cycle at 1 ms ticks: every cycle ends well before the next sensing
+    original = _bench_config({"mode": "measured", "cpu_scale": 1.0}, trace=True)
+    original = original.model_copy(update={"end_time": 301})
+    measured = run(original, tmp_path / "m")
+    assert measured["think"]["burn-0"]["cycles"] == 29  # started at 11 .. 291, and applied
+    assert len(read_think_records(tmp_path / "m")["burn-0"]) == 29  # 301's is not recorded
+    replay = _bench_config({"mode": "replay", "trace": str(tmp_path / "m")})
+    replay = replay.model_copy(update={"end_time": 301})
+    assert run(replay)["digest"] == measured["digest"]
+
+
 def test_replay_of_a_different_run_is_refused(tmp_path):
     run(_bench_config({"mode": "measured", "cpu_scale": 20.0}, trace=True), tmp_path / "m")
     longer = _bench_config({"mode": "replay", "trace": str(tmp_path / "m")})
