@@ -232,25 +232,24 @@ class AgentCycles:
                             or cycle.wakes):  # else the last cycle's tail holds
                         self._format_think_tail(st, cycle)
                     record(think_head + cycle.tail)
-                if actions:  # each at its stamp plus its act latency; a refused one is rejected
-                    start, offsets = cycle.now, cycle.offsets
-                    i = 0  # a counter, not zip or range: they cost more than one action's work
-                    for raw in actions:
-                        try:
-                            action = parse(st.name, raw)
-                        except ActionError as exc:
-                            self._reject(st, start + offsets[i], exc)
-                        else:
-                            at = start + offsets[i] + (latency if latency is not None
-                                                       else self._action_latency(st, action))
-                            if at != act_time:
-                                act_time, act_items = at, open_batch(at, RANK_ACT)
-                            act_items.append(st)
-                            act_items.append(action)
-                        i += 1
-                    report.actions += i
+                # Each action at its stamp plus its act latency (refused: rejected), into
+                # the open act batch; most cycles have one, at the world's one latency.
+                if len(actions) == 1 and latency is not None:
+                    try:
+                        action = parse(st.name, actions[0])
+                    except ActionError as exc:
+                        self._reject(st, cycle.now + cycle.offsets[0], exc)
+                    else:
+                        at = cycle.now + cycle.offsets[0] + latency
+                        if at != act_time:
+                            act_time, act_items = at, open_batch(at, RANK_ACT)
+                        act_items.append(st)
+                        act_items.append(action)
+                    report.actions += 1
                     actions.clear()
-                    offsets.clear()
+                    cycle.offsets.clear()
+                elif actions:
+                    act_time, act_items = self._schedule_actions(st, cycle, act_time, act_items)
                 if cycle.wakes:
                     self._schedule_wakes(st, cycle)
                 st.busy_until = cycle.now + cycle.total
@@ -304,6 +303,31 @@ class AgentCycles:
         else:
             cycle.tail_total = cycle.total
             cycle.tail_offsets[:] = offsets
+
+    def _schedule_actions(self, st: AgentState, cycle: CycleResult, act_time: int,
+                          act_items: list[Any]) -> tuple[int, list[Any]]:
+        """What :meth:`apply` does for one action, for each of a cycle's actions (with the
+        world's latency for each): ``act_time`` and ``act_items`` are the open act batch
+        and its time, returned as they are after the last action."""
+        parse = self._world.parse_action
+        latency = self._fixed_act_latency
+        start, actions, offsets = cycle.now, cycle.actions, cycle.offsets
+        for raw, offset in zip(actions, offsets, strict=True):
+            try:
+                action = parse(st.name, raw)
+            except ActionError as exc:
+                self._reject(st, start + offset, exc)
+                continue
+            at = start + offset + (latency if latency is not None
+                                   else self._action_latency(st, action))
+            if at != act_time:
+                act_time, act_items = at, self._queue.batch(at, RANK_ACT)
+            act_items.append(st)
+            act_items.append(action)
+        st.report.actions += len(actions)
+        actions.clear()
+        offsets.clear()
+        return act_time, act_items
 
     def _reject(self, st: AgentState, t: int, exc: ActionError) -> None:
         """``parse_action`` refused an action stamped ``t``: count and record it."""
