@@ -77,7 +77,8 @@ def remote_slots(side: str, *, coach: bool, think: dict[str, Any] | None = None
 
 
 def serve_config(left: str | None, right: str | None, *, mode: str = "synch", seed: int = 0,
-                 coaches: dict[str, str] | None = None, world: dict[str, Any] | None = None,
+                 coaches: dict[str, str | tuple[str, dict[str, Any]]] | None = None,
+                 world: dict[str, Any] | None = None,
                  trace: bool = False, remote_think: dict[str, Any] | None = None
                  ) -> dict[str, Any]:
     """The run config of a served game: our teams in-process, slots for the rest.
@@ -102,11 +103,12 @@ def serve_config(left: str | None, right: str | None, *, mode: str = "synch", se
         raise UserError("--left and --right are the same team: there is nobody to wait for "
                         "(play it with mpades soccer match)")
     for side, coach in coaches.items():
+        coach_name, coach_params = (coach, {}) if isinstance(coach, str) else coach
         team = left if side == "l" else right
         if team is None:
-            raise UserError(f"--coach {side}={coach}: our coach needs our team on that side "
+            raise UserError(f"--coach {side}={coach_name}: our coach needs our team on that side "
                             f"(--{'left' if side == 'l' else 'right'} TEAM)")
-        agents.append(coach_agent(coach, side, team.rpartition(":")[2]))
+        agents.append(coach_agent(coach_name, side, team.rpartition(":")[2], **coach_params))
     world = {"synch_mode": mode == "synch", **(world or {})}
     config = {"domain": "soccer", "end_time": END_TIME_LIMIT, "seed": seed, "trace": trace,
               "world": world, "agents": agents}

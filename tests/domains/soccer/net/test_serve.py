@@ -208,3 +208,15 @@ def test_serve_refuses_a_taken_port_in_one_line(tmp_path: Path, capsys) -> None:
     assert code == 2
     assert err.startswith("mpades soccer: error: cannot bind 127.0.0.1 ports (") and "\n" not in err
     assert not (tmp_path / "out").exists()
+
+
+def test_serve_coach_option_takes_a_name_and_params() -> None:
+    """``serve --coach`` is parsed as ``match --coach`` is (``[SIDE=]NAME[:KEY=VALUE...]``):
+    the in-process coach gets its name and params."""
+    from domains.soccer.cli import _coaches
+    from domains.soccer.net.serve import serve_config
+
+    config = serve_config("statues", None, coaches=_coaches(["l=sayer:every=7"]))
+    coaches = [a for a in config["agents"] if a["role"] == "coach" and a["name"] == "l-coach"]
+    assert len(coaches) == 1
+    assert coaches[0]["params"] == {"team": "statues", "every": 7}
