@@ -29,7 +29,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from domains.soccer.protocol.parse import ParseError, parse
+from domains.soccer.protocol.parse import parse_sensation
 from mpades.agent import Agent, ThinkContext
 
 HALF_LENGTH, HALF_WIDTH = 52.5, 34.0
@@ -158,11 +158,7 @@ class AttackDrill(Agent):
         if self.finished:
             return
         look = None
-        for raw in sensation or ():
-            try:
-                msg = parse(raw) if isinstance(raw, str) else raw
-            except ParseError:
-                continue
+        for msg in parse_sensation(sensation):
             if msg.get("type") == "look":
                 look = msg
             elif msg.get("type") == "ok" and msg.get("what") == "team_names":

@@ -104,13 +104,9 @@ class SetPlayDrill(Agent):
 
     def _looked(self, sensation: Any) -> None:
         """Put the taker at the ball if the look shows it still on its spot."""
-        from domains.soccer.protocol.parse import ParseError, parse
+        from domains.soccer.protocol.parse import parse_sensation
 
-        for raw in sensation or []:
-            try:
-                msg = parse(raw) if isinstance(raw, str) else raw
-            except ParseError:
-                continue
+        for msg in parse_sensation(sensation):
             if msg.get("type") != "look" or self.looking is None:
                 continue
             play, self.looking = self.looking, None

@@ -80,12 +80,13 @@ Parse errors raise :class:`ParseError` naming the message.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable, Iterator
 from typing import Any
 
 from domains.soccer.params import PLAYER_PARAM_NAMES, SERVER_PARAM_NAMES, PlayerParams, ServerParams
 from domains.soccer.protocol.render import SENSE_BODY_COUNTS
 
-__all__ = ["parse", "ParseError", "read_sexp"]
+__all__ = ["parse", "parse_sensation", "ParseError", "read_sexp"]
 
 
 class ParseError(ValueError):
@@ -369,3 +370,18 @@ def parse(text: str) -> dict[str, Any]:
     except (IndexError, KeyError, ValueError, TypeError) as exc:
         raise ParseError(f"cannot parse server message {text[:80]!r}: {exc}") from None
     raise ParseError(f"unknown server message {text[:80]!r}")
+
+
+def parse_sensation(sensation: Iterable[str | dict[str, Any]] | None) -> Iterator[dict[str, Any]]:
+    """Each message of a sensation in order, as :func:`parse` reads it; a message that is
+    already a dict (an in-process agent's data) passes as it is, one that cannot be parsed
+    is skipped."""
+    for raw in sensation or ():
+        if isinstance(raw, str):
+            try:
+                msg = parse(raw)
+            except ParseError:
+                continue
+        else:
+            msg = raw
+        yield msg
