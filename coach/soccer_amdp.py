@@ -30,7 +30,8 @@ from coach.amdp.soccer import SoccerAbstraction, SoccerLearner, count_game
 from coach.amdp.soccer_clang import check_messages, pack_messages, rules
 from coach.soccer_corpus import Corpus, corpus_logs
 from domains.soccer.clang.channel import ChannelLimits, limits_from_params
-from mpades.agent import Agent, AgentSetup, ThinkContext
+from domains.soccer.teams.coach_sensing import SensingCoach
+from mpades.agent import AgentSetup, ThinkContext
 
 
 def _log_paths(logs: str | Sequence[str]) -> list[str]:
@@ -42,7 +43,7 @@ def _log_paths(logs: str | Sequence[str]) -> list[str]:
     return out
 
 
-class AmdpCoach(Agent):
+class AmdpCoach(SensingCoach):
     """Learns from stored logs and from the game it watches; advises at the channel's pace."""
 
     def __init__(self, team: str | None = None, logs: str | Sequence[str] = (),
@@ -98,12 +99,9 @@ class AmdpCoach(Agent):
         self.rows.append((int(msg["time"]), ball, pos, self.play_mode))
         self.stats["observed"] += 1
 
-    def _hear(self, message: str) -> None:
-        if message.startswith(("yellow_card", "red_card")):
-            return
-        if message.startswith(("goal_l_", "goal_r_")):
-            message = message[:6]
-        self.play_mode = message
+    def server_params(self, params: dict[str, Any]) -> None:
+        """Take the coach channel's limits from the server's parameters."""
+        self.limits = limits_from_params(params)
 
     def _reply(self, msg: dict[str, Any], now: int) -> None:
         if msg["type"] == "ok" and msg.get("what") == "say" and self.waiting is not None:
@@ -143,22 +141,10 @@ class AmdpCoach(Agent):
         self.stats["games"] = self.learner.games
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
-        from domains.soccer.protocol.parse import ParseError, parse
-
         now = self.rows[-1][0] if self.rows else 0
-        for raw in sensation or []:
-            try:
-                msg = parse(raw) if isinstance(raw, str) else raw
-            except ParseError:
-                continue
+        for msg in self.sensed(sensation):
             kind = msg.get("type")
-            if kind == "init":
-                self.side = msg.get("side") or self.side
-            elif kind == "server_param":
-                self.limits = limits_from_params(msg["params"])
-            elif kind == "hear" and msg.get("sender") == "referee":
-                self._hear(str(msg["message"]))
-            elif kind == "see_global":
+            if kind == "see_global":
                 self._see(msg)
                 now = int(msg["time"])
             elif kind in ("ok", "error"):

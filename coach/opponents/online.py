@@ -47,7 +47,8 @@ from coach.opponents.reach import PlayerDynamics
 from coach.opponents.recognition import PACES
 from coach.opponents.setplay import SET_PLAY_MODES, SetPlay, observed_set_play
 from domains.soccer.params import ServerParams, split_params
-from mpades.agent import Agent, ThinkContext
+from domains.soccer.teams.coach_sensing import SensingCoach
+from mpades.agent import ThinkContext
 
 MODEL_NAMES = ("hold", "chase_ball", "fall_back", "mark_nearest", "return_to_formation")
 
@@ -65,7 +66,7 @@ class RecognisingParams(BaseModel):
     report_at: list[int] = Field([1, 3, 5, 10], description="k of the correct_at_k metrics")
 
 
-class RecognisingCoach(Agent):
+class RecognisingCoach(SensingCoach):
     """Online coach: watches our set plays and recognises the opponents' movement model."""
 
     Params = RecognisingParams
@@ -75,7 +76,7 @@ class RecognisingCoach(Agent):
         if self.p.truth is not None and self.p.truth not in MODEL_NAMES:
             raise ValueError(f"truth {self.p.truth!r} is not a model ({', '.join(MODEL_NAMES)})")
         self.side: str | None = None
-        self.mode = "before_kick_off"
+        self.play_mode = "before_kick_off"
         self.eye_sent = False
         self.params = ServerParams()
         self.pos: list[np.ndarray] = []
@@ -112,7 +113,7 @@ class RecognisingCoach(Agent):
                     self.goalie = obj["unum"] - 1
         self.pos.append(pos)
         self.ball.append(ball)
-        self.modes.append(self.mode)
+        self.modes.append(self.play_mode)
         self.times.append(int(msg["time"]))
         self._advance()
 
@@ -173,6 +174,10 @@ class RecognisingCoach(Agent):
         hits = [int(r == self.p.truth) for r in recognised]
         return hits + [0] * (self.p.max_plays - len(hits))
 
+    def server_params(self, params: dict[str, Any]) -> None:
+        """Keep the server's parameters (for the opponents' dynamics)."""
+        self.params = ServerParams(**split_params(params)[0])
+
     def report(self, ctx: ThinkContext) -> None:
         """Report the metrics (see the module docstring)."""
         ctx.metric("set_plays", len(self.plays))
@@ -191,27 +196,7 @@ class RecognisingCoach(Agent):
                 ctx.metric(f"correct{suffix}_at_{k}", correct[k - 1] if k <= len(correct) else 0)
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
-        from domains.soccer.protocol.parse import ParseError, parse
-
-        seen = []
-        for raw in sensation or []:
-            try:
-                msg = parse(raw) if isinstance(raw, str) else raw
-            except ParseError:
-                continue
-            kind = msg.get("type")
-            if kind == "init":
-                self.side = msg.get("side") or self.side
-            elif kind == "server_param":
-                self.params = ServerParams(**split_params(msg["params"])[0])
-            elif kind == "hear" and msg.get("sender") == "referee":
-                text = str(msg["message"])
-                if text.startswith(("goal_l_", "goal_r_")):
-                    text = text[:6]
-                if not text.startswith(("yellow_card", "red_card")):
-                    self.mode = text
-            elif kind == "see_global":
-                seen.append(msg)
+        seen = [msg for msg in self.sensed(sensation) if msg.get("type") == "see_global"]
         before = len(self.plays)
         for msg in seen:  # after the referee's messages of the same cycle
             self._see(msg)

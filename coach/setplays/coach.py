@@ -40,7 +40,8 @@ from coach.opponents.setplay import GOAL_X
 from coach.setplays.plan import encode
 from coach.setplays.planner import PlannerConfig, SetPlayPlanner, situation_from_positions
 from domains.soccer.params import ServerParams
-from mpades.agent import Agent, ThinkContext
+from domains.soccer.teams.coach_sensing import SensingCoach
+from mpades.agent import ThinkContext
 
 #: the set-play modes the coach plans for (the side suffix is added)
 OUR_SET_PLAYS = ("free_kick", "corner_kick", "kick_in", "indirect_free_kick")
@@ -67,7 +68,7 @@ class SetPlayCoachParams(BaseModel):
     plan_ids: str = Field("pqrstuvwxyz", description="plan ids, used in turn")
 
 
-class SetPlayCoach(Agent):
+class SetPlayCoach(SensingCoach):
     """Plans and says our set plays; recognises the opponents' set-play model (docstring)."""
 
     Params = SetPlayCoachParams
@@ -82,7 +83,7 @@ class SetPlayCoach(Agent):
         self.posterior = ModelPosterior(list(MODELS.values()))
         self.server = ServerParams()
         self.side = "l"
-        self.mode = "before_kick_off"
+        self.play_mode = "before_kick_off"
         self.eye_sent = False
         self.time = 0
         self.view: dict[str, Any] | None = None
@@ -95,22 +96,8 @@ class SetPlayCoach(Agent):
     # ---- what it senses -------------------------------------------------------------------
 
     def think(self, ctx: ThinkContext, sensation: Any) -> None:
-        from domains.soccer.protocol.parse import ParseError, parse
-
-        for raw in sensation or []:
-            try:
-                msg = parse(raw) if isinstance(raw, str) else raw
-            except ParseError:
-                continue
-            kind = msg.get("type")
-            if kind == "init":
-                self.side = msg.get("side") or self.side
-            elif kind == "server_param":
-                known = {k: v for k, v in msg["params"].items() if k in ServerParams.model_fields}
-                self.server = ServerParams(**known)
-            elif kind == "hear" and msg.get("sender") == "referee":
-                self._referee(str(msg["message"]))
-            elif kind == "see_global":
+        for msg in self.sensed(sensation):
+            if msg.get("type") == "see_global":
                 self.time = int(msg["time"])
                 self.view = self._frame(msg)
                 self._observe()
@@ -130,19 +117,26 @@ class SetPlayCoach(Agent):
                 ctx.metric("recognised_true", int(self.posterior.recognised == self.p.truth))
             self._changed = False
 
-    def _referee(self, message: str) -> None:
+    def server_params(self, params: dict[str, Any]) -> None:
+        """Keep the server's parameters the planner uses (those it knows by name)."""
+        self.server = ServerParams(**{k: v for k, v in params.items()
+                                      if k in ServerParams.model_fields})
+
+    def referee(self, message: str) -> None:
+        """Start a set play of ours, or end the one being watched; every message (cards
+        too, goals untrimmed) is the play mode."""
         ours = tuple(f"{m}_{self.side}" for m in OUR_SET_PLAYS)
-        if message in ours and self.mode != message:
+        if message in ours and self.play_mode != message:
             self.pending = True
             self.watch = None
-        if message == "play_on" and self.mode in ours and self.view is not None:
+        if message == "play_on" and self.play_mode in ours and self.view is not None:
             v = self.view
             self.watch = {"start": self.time, "opponents": v["opponents"].copy(),
                           "ours": v["ours"].copy(), "ball": [v["ball"].copy()],
                           "path": [v["ours"].copy()]}
         elif message != "play_on":
             self.watch = None  # a stoppage cuts the observation short
-        self.mode = message
+        self.play_mode = message
 
     def _frame(self, msg: dict[str, Any]) -> dict[str, Any]:
         """The view in our team's coordinates: ball, our players and opponents by unum."""
@@ -193,7 +187,7 @@ class SetPlayCoach(Agent):
     def _plan(self) -> None:
         v = self.view
         assert v is not None
-        entry: dict[str, Any] = {"time": self.time, "mode": self.mode, "plan": self.p.plan,
+        entry: dict[str, Any] = {"time": self.time, "mode": self.play_mode, "plan": self.p.plan,
                                  "model": self.model_name()}
         self.plays.append(entry)
         self._changed = True
@@ -204,7 +198,7 @@ class SetPlayCoach(Agent):
         try:
             situation = situation_from_positions(v["ball"], v["ours_by_unum"], v["opponents"],
                                                  self.p.kicker, self.p.receivers,
-                                                 self.mode.rpartition("_")[0])
+                                                 self.play_mode.rpartition("_")[0])
             planner = SetPlayPlanner(MODELS[entry["model"]], self.server,
                                      PlannerConfig(latency=self.p.latency))
             plan = (planner.plan(situation, plan_id) if self.p.plan == "mastn"
