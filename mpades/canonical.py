@@ -4,6 +4,8 @@ Every event the engine processes becomes one line of compact JSON,
 ``[time, kind, agent, ...data]``, with object keys sorted.  The run's digest
 is the SHA-256 of those lines, each ending in ``\\n`` -- exactly the bytes of
 the event section of a trace -- so a trace can be verified by rehashing it.
+:func:`decode_json` reads JSON text back (a trace line, a run summary), its every
+refusal one line.
 """
 
 from __future__ import annotations
@@ -98,6 +100,31 @@ def encode(obj: Any) -> str:
     if t is str:
         return _encode_str(obj)
     return _encode_any(obj)
+
+
+class JSONTextError(ValueError):
+    """Text that is not JSON.  ``str()`` is one line, ``not JSON: WHY`` or ``JSON nested too
+    deeply``; ``line`` is the line of a syntax error (else None), ``nested`` whether the text
+    was nested too deeply to read."""
+
+    def __init__(self, message: str, line: int | None = None, nested: bool = False) -> None:
+        super().__init__(message)
+        self.line = line
+        self.nested = nested
+
+
+def decode_json(text: str) -> Any:
+    """The value of JSON ``text`` (``json.loads``); raises :class:`JSONTextError` for a syntax
+    error, nesting too deep for the parser, or a value it refuses (an integer of more than
+    4300 digits)."""
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise JSONTextError(f"not JSON: {exc.msg}", line=exc.lineno) from None
+    except RecursionError:
+        raise JSONTextError("JSON nested too deeply", nested=True) from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise JSONTextError(f"not JSON: {exc}") from None
 
 
 class Recorder:

@@ -223,23 +223,23 @@ def _print_bench(result: dict[str, Any], as_json: bool) -> None:
 
 
 def _load_summary(path: str) -> dict[str, Any]:
+    from mpades.canonical import JSONTextError, decode_json
     from mpades.profile_view import summary_problem
 
     p = Path(path)
     if p.is_dir():
         p = p / "summary.json"
     try:
-        data = json.loads(p.read_bytes().decode("utf-8"))
+        data = decode_json(p.read_bytes().decode("utf-8"))
     except OSError as exc:
         raise UserError(f"{p}: cannot read: {exc.strerror}") from None
     except UnicodeDecodeError as exc:
         raise UserError(f"{p}: not UTF-8 text (at byte {exc.start})") from None
-    except json.JSONDecodeError as exc:
-        raise UserError(f"{p}: not JSON: {exc.msg} at line {exc.lineno}") from None
-    except RecursionError:
-        raise UserError(f"{p}: not an mpades run summary (JSON nested too deeply)") from None
-    except ValueError as exc:  # e.g. an integer of more than 4300 digits
-        raise UserError(f"{p}: not JSON: {exc}") from None
+    except JSONTextError as exc:
+        if exc.nested:
+            raise UserError(f"{p}: not an mpades run summary ({exc})") from None
+        at = "" if exc.line is None else f" at line {exc.line}"
+        raise UserError(f"{p}: {exc}{at}") from None
     if isinstance(data, dict) and data.get("status") == "error" and "think" not in data:
         raise RunFailed(f"FAILED run {str(data.get('error'))[:300]}; {data.get('events', 0)} "
                         f"events to t={data.get('sim_time', 0)}, no think-time profile ({p})")

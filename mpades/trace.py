@@ -28,13 +28,12 @@ Event kinds and their fields after ``[time, kind, agent``:
 from __future__ import annotations
 
 import hashlib
-import json
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-from mpades.canonical import encode
+from mpades.canonical import JSONTextError, decode_json, encode
 from mpades.config import MAX_TICKS
 from mpades.think import CycleRecord
 
@@ -140,13 +139,9 @@ def _parse(path: Path, lineno: int, raw: bytes) -> tuple[str, Any]:
         raise TraceError(f"trace {path} line {lineno}: not UTF-8 text "
                          f"(byte 0x{raw[exc.start]:02x} at column {exc.start + 1})") from None
     try:
-        return line, json.loads(line)
-    except json.JSONDecodeError as exc:
-        raise TraceError(f"trace {path} line {lineno}: not JSON: {exc.msg}") from None
-    except RecursionError:
-        raise TraceError(f"trace {path} line {lineno}: JSON nested too deeply") from None
-    except ValueError as exc:  # e.g. an integer of more than 4300 digits
-        raise TraceError(f"trace {path} line {lineno}: not JSON: {exc}") from None
+        return line, decode_json(line)
+    except JSONTextError as exc:
+        raise TraceError(f"trace {path} line {lineno}: {exc}") from None
 
 
 def iter_trace(path: str | Path) -> Iterator[tuple[int, str, Any]]:

@@ -416,3 +416,28 @@ def test_an_interrupt_inside_a_trace_flush_takes_effect_after_it(monkeypatch):
     finally:
         signal.signal(signal.SIGTERM, old)
     assert recorder.lines == 10 and out.getvalue().count(b"\n") == 10 and not recorder.buffer
+
+
+BIG_INT = ("not JSON: Exceeds the limit (4300 digits) for integer string conversion: "
+           "value has 5000 digits")
+NOT_JSON = [  # text, what profile says of it as a summary, what trace verify says of it as line 2
+    ("{not json", "not JSON: Expecting property name enclosed in double quotes at line 1",
+     "not JSON: Expecting property name enclosed in double quotes"),
+    ("[1,\n\n", "not JSON: Expecting value at line 3", None),  # a trace line is one line
+    ("[" * 100_000 + "]" * 100_000, "not an mpades run summary (JSON nested too deeply)",
+     "JSON nested too deeply"),
+    ("1" * 5000, BIG_INT, BIG_INT),
+]
+
+
+@pytest.mark.parametrize("text, summary_says, trace_says", NOT_JSON, ids=range(len(NOT_JSON)))
+def test_text_that_is_not_json_is_named_in_one_line_by_profile_and_trace(
+        tmp_path, capsys, text, summary_says, trace_says):
+    summary = tmp_path / "summary.json"
+    summary.write_text(text)
+    one_line_error(capsys, ["profile", str(tmp_path)], f"{summary}: {summary_says}")
+    if trace_says is not None:
+        trace = tmp_path / "t.jsonl"
+        trace.write_text('{"mpades_trace": 1}\n' + text + "\n")
+        one_line_error(capsys, ["trace", "verify", str(trace)],
+                       f"trace {trace} line 2: {trace_says}")
