@@ -1,11 +1,13 @@
-"""Shared helpers of the experiment tests: study files, the test domain, CLI runs."""
+"""Shared helpers of the experiment tests: study files, the test domain, CLI runs, quick studies."""
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -99,3 +101,28 @@ def mpades(*args: str, env: dict[str, str] | None = None, cwd: Path | None = Non
     """Run the ``mpades`` console script; returns the completed process."""
     return subprocess.run([str(MPADES), *args], capture_output=True, text=True, env=env,
                           cwd=cwd or ROOT, timeout=timeout)
+
+
+@dataclass(frozen=True)
+class QuickStudy:
+    """A study's quick variant, run and reported: the report's JSON, its database and folder."""
+
+    report: dict[str, Any]
+    db: Path
+    out: Path
+
+
+def run_quick_study(study: str | Path, tmp_path: Path, env: dict[str, str] | None = None
+                    ) -> QuickStudy:
+    """Run ``study`` (a bundled study's name or a file) in its ``--quick`` variant with two
+    workers into ``tmp_path/NAME.sqlite``, then report it into ``tmp_path/NAME``; both
+    commands must succeed."""
+    name = Path(study).stem
+    db, out = tmp_path / f"{name}.sqlite", tmp_path / name
+    run = mpades("experiment", "run", str(study), "--quick", "--db", str(db), "--workers", "2",
+                 "--no-progress", env=env, timeout=600)
+    assert run.returncode == 0, run.stderr
+    rep = mpades("experiment", "report", str(study), "--quick", "--db", str(db), "--out",
+                 str(out), "--json", env=env)
+    assert rep.returncode == 0, rep.stderr
+    return QuickStudy(json.loads(rep.stdout), db, out)

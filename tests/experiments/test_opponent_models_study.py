@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
 from pathlib import Path
 
 from domains.soccer.teams.opponents import STYLES
 from experiments.plan import expand
 from experiments.recognition import games_curve
 from experiments.study import load_study
+
+from .helpers import run_quick_study
 
 ROOT = Path(__file__).resolve().parents[2]
 STUDY = ROOT / "experiments" / "studies" / "opponent_models.toml"
@@ -39,17 +38,8 @@ def test_study_has_the_s3_claims_and_enough_seeds():
 
 
 def test_quick_variant_runs_and_reports(tmp_path):
-    db, out = tmp_path / "r.sqlite", tmp_path / "report"
-    cmd = [sys.executable, "-m", "mpades.cli", "experiment"]
-    done = subprocess.run([*cmd, "run", str(STUDY), "--quick", "--db", str(db),
-                           "--no-progress", "--workers", "2"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=600, check=False)
-    assert done.returncode == 0, done.stderr
-    rep = subprocess.run([*cmd, "report", str(STUDY), "--quick", "--db", str(db),
-                          "--out", str(out), "--json"],
-                         cwd=ROOT, capture_output=True, text=True, timeout=300, check=False)
-    assert rep.returncode == 0, rep.stderr
-    report = json.loads(rep.stdout)
+    quick = run_quick_study(STUDY, tmp_path)
+    report, db, out = quick.report, quick.db, quick.out
     assert report["runs"]["failed"] == 0 and report["runs"]["missing"] == 0
     verdicts = {c["id"]: c for c in report["claims"]}
     assert set(verdicts) == {"C1", "C1-one", "C1-five"}

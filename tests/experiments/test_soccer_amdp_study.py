@@ -8,23 +8,12 @@ import json
 import os
 from pathlib import Path
 
-from .helpers import mpades
-
-
-def _run_and_report(study: str, tmp_path: Path, env: dict[str, str]) -> dict:
-    db = tmp_path / f"{study}.sqlite"
-    run = mpades("experiment", "run", study, "--quick", "--db", str(db), "--workers", "2",
-                 "--no-progress", env=env)
-    assert run.returncode == 0, run.stderr
-    rep = mpades("experiment", "report", study, "--quick", "--db", str(db), "--out",
-                 str(tmp_path / study), "--json", env=env)
-    assert rep.returncode == 0, rep.stderr
-    return json.loads(rep.stdout)
+from .helpers import run_quick_study
 
 
 def test_soccer_amdp_quick_runs_both_teams_with_and_without_advice(tmp_path: Path) -> None:
     env = {**os.environ, "MPADES_CACHE": str(tmp_path / "cache")}
-    result = _run_and_report("soccer_amdp", tmp_path, env)
+    result = run_quick_study("soccer_amdp", tmp_path, env).report
     assert result["runs"] == {"planned": 4, "done": 4, "failed": 0, "missing": 0}
     assert {c["id"] for c in result["claims"]} == {"C1", "C2a", "C2b", "C2c", "C3"}
     table = json.loads((tmp_path / "soccer_amdp" / "report.json").read_text())["metrics"]
@@ -38,7 +27,7 @@ def test_soccer_amdp_quick_runs_both_teams_with_and_without_advice(tmp_path: Pat
 
 def test_soccer_amdp_games_quick_plays_coached_and_uncoached_games(tmp_path: Path) -> None:
     env = {**os.environ, "MPADES_CACHE": str(tmp_path / "cache")}
-    result = _run_and_report("soccer_amdp_games", tmp_path, env)
+    result = run_quick_study("soccer_amdp_games", tmp_path, env).report
     assert result["runs"] == {"planned": 2, "done": 2, "failed": 0, "missing": 0}
     claims = {c["id"]: c for c in result["claims"]}
     assert claims["G1"]["verdict"] == "inconclusive"  # one seed: too little data, not a failure

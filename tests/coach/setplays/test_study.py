@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
 from pathlib import Path
 
 from coach.setplays.episode import TRUE_MODEL, episode_config
 from domains.soccer.teams.opponents import STYLES
 from experiments.plan import expand
 from experiments.study import load_study
+from tests.experiments.helpers import run_quick_study
 
 ROOT = Path(__file__).resolve().parents[3]
 STUDY = ROOT / "experiments" / "studies" / "set_plays.toml"
@@ -41,17 +39,8 @@ def test_study_has_the_s4_claims_and_enough_seeds():
 
 
 def test_quick_variant_runs_and_reports(tmp_path):
-    db, out = tmp_path / "r.sqlite", tmp_path / "report"
-    cmd = [sys.executable, "-m", "mpades.cli", "experiment"]
-    done = subprocess.run([*cmd, "run", str(STUDY), "--quick", "--db", str(db),
-                           "--no-progress", "--workers", "2"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=600, check=False)
-    assert done.returncode == 0, done.stderr
-    rep = subprocess.run([*cmd, "report", str(STUDY), "--quick", "--db", str(db),
-                          "--out", str(out), "--json"],
-                         cwd=ROOT, capture_output=True, text=True, timeout=300, check=False)
-    assert rep.returncode == 0, rep.stderr
-    report = json.loads(rep.stdout)
+    quick = run_quick_study(STUDY, tmp_path)
+    report = quick.report
     assert report["runs"]["failed"] == 0 and report["runs"]["missing"] == 0
     verdicts = {c["id"]: c for c in report["claims"]}
     assert set(verdicts) == {c.id for c in load_study(STUDY).claims}
