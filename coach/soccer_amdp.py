@@ -59,8 +59,6 @@ class AmdpCoach(SensingCoach):
         self.learner = SoccerLearner(SoccerAbstraction(columns=columns, rows=rows), gamma=gamma)
         self.relearn, self.min_gain, self.max_rules = int(relearn), float(min_gain), max_rules
         self.limits = ChannelLimits()
-        self.side: str | None = None
-        self.play_mode = "before_kick_off"
         self.eye_sent = False
         self.rows: list[tuple[int, np.ndarray, np.ndarray, str]] = []
         self.queue: list[str] = []

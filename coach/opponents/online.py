@@ -75,8 +75,6 @@ class RecognisingCoach(SensingCoach):
         self.p = RecognisingParams(**params)
         if self.p.truth is not None and self.p.truth not in MODEL_NAMES:
             raise ValueError(f"truth {self.p.truth!r} is not a model ({', '.join(MODEL_NAMES)})")
-        self.side: str | None = None
-        self.play_mode = "before_kick_off"
         self.eye_sent = False
         self.params = ServerParams()
         self.pos: list[np.ndarray] = []

@@ -82,8 +82,7 @@ class SetPlayCoach(SensingCoach):
             raise ValueError("model = 'oracle' needs truth, the opponents' model")
         self.posterior = ModelPosterior(list(MODELS.values()))
         self.server = ServerParams()
-        self.side = "l"
-        self.play_mode = "before_kick_off"
+        self.side = "l"  # until (init SIDE ok)
         self.eye_sent = False
         self.time = 0
         self.view: dict[str, Any] | None = None
