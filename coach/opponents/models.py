@@ -9,6 +9,10 @@ What every model promises (:meth:`MovementModel.predict`):
 
 * **A target per cycle.**  The model names, for each opponent and each cycle
   ``1..delta``, the point the opponent runs toward (:meth:`MovementModel.targets`).
+* **Momentum.**  An opponent moving when the set play is taken (its
+  ``SetPlay.velocity``) keeps moving for the cycle before it reacts and then
+  coasts (:meth:`~coach.opponents.reach.PlayerDynamics.carry`); the pursuit
+  below starts from where that carries it, and so does the reachable disk.
 * **Physics.**  The predicted point is the opponent's pursuit of that target,
   cycle by cycle, with the per-cycle distances of a full-power run of its
   :class:`~coach.opponents.reach.PlayerDynamics` (from the server's
@@ -25,6 +29,10 @@ What every model promises (:meth:`MovementModel.predict`):
   radius ``reach + slack`` around the start (``slack`` allows for the
   server's movement noise) and renormalised exactly (the mass of an offset
   disk under a Gaussian is a non-central chi-square CDF).
+* **Someone goes for the ball.**  In the likelihood each opponent follows the
+  model with probability ``1 - chaser`` and runs at the ball at full pace
+  with probability ``chaser`` (default 0; the game coach of study S3 uses
+  0.1): real teams send their player first to the ball, whatever the others do.
 * **Never impossible.**  A small outlier mass ``outlier`` spread uniformly
   over ``outlier_area`` (the pitch with its margins) is mixed in, the same
   for every model, so one odd observation lowers a model's likelihood but
@@ -53,6 +61,8 @@ from coach.opponents.setplay import GOAL_X, HALF_WIDTH, SetPlay
 
 #: The pitch with its 5 m margins, m^2 (the outlier component's support).
 OUTLIER_AREA = (2 * GOAL_X + 10.0) * (2 * HALF_WIDTH + 10.0)
+#: The chance that a defender goes for the ball whatever its team's model says: every team
+#: sends someone (its player first to the ball, by its own reckoning), about one of ten.
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,41 +144,54 @@ class MovementModel(ABC):
     team that jogs, turns first or is tired runs at a lower pace, and the
     reachable disk stays the full-power one); ``slack`` (m)
     widens the reachable disk for the server's movement noise; ``outlier``
-    and ``outlier_area`` define the mixture's uniform floor.
+    and ``outlier_area`` define the mixture's uniform floor; ``chaser`` is the
+    probability that an opponent goes for the ball instead of following the
+    model (see :meth:`log_likelihood`).
     """
 
     name: str = "model"
 
     def __init__(self, *, sigma0: float = 0.5, growth: float = 0.1, pace: float = 1.0,
-                 slack: float = 1.0, outlier: float = 0.01, outlier_area: float = OUTLIER_AREA
-                 ) -> None:
+                 slack: float = 1.0, outlier: float = 0.01, outlier_area: float = OUTLIER_AREA,
+                 chaser: float = 0.0) -> None:
         if (sigma0 <= 0 or growth < 0 or not 0 < pace <= 1 or slack < 0 or not 0 <= outlier < 1
-                or outlier_area <= 0):
+                or outlier_area <= 0 or not 0 <= chaser < 1):
             raise ValueError(f"{self.name}: sigma0 > 0, growth >= 0, 0 < pace <= 1, slack >= 0, "
-                             "0 <= outlier < 1 and outlier_area > 0 are required")
+                             "0 <= outlier < 1, outlier_area > 0 and 0 <= chaser < 1 are required")
         self.sigma0, self.growth, self.pace, self.slack = sigma0, growth, pace, slack
-        self.outlier, self.outlier_area = outlier, outlier_area
+        self.outlier, self.outlier_area, self.chaser = outlier, outlier_area, chaser
 
     @abstractmethod
     def targets(self, play: SetPlay) -> np.ndarray:
         """(delta, n, 2): the point each opponent runs toward during each cycle."""
 
     def predict_mean(self, play: SetPlay) -> np.ndarray:
-        """(n, 2) the predicted positions after ``play.delta`` cycles (within reach)."""
-        return pursue(play.opponents, self.targets(play), self.pace * play.steps())
+        """(n, 2) the predicted positions after ``play.delta`` cycles (within reach): the
+        pursuit from where each opponent's motion at the start carries it (``play.carry()``)."""
+        return pursue(play.opponents + play.carry(), self.targets(play), self.pace * play.steps())
 
     def predict(self, play: SetPlay) -> PositionDistribution:
         """The distribution of every opponent's position after ``play.delta`` cycles."""
         reach = play.reach()
         sigma = np.sqrt(self.sigma0**2 + (self.growth * reach) ** 2)
-        return PositionDistribution(self.predict_mean(play), sigma, play.opponents,
+        return PositionDistribution(self.predict_mean(play), sigma, play.opponents + play.carry(),
                                     reach + self.slack, self.outlier, self.outlier_area)
 
     def log_likelihood(self, play: SetPlay) -> float:
-        """log P(observed positions | this model), opponents independent (naive Bayes)."""
+        """log P(observed positions | this model), opponents independent (naive Bayes).
+
+        Each opponent follows the model, or with probability ``chaser`` goes for
+        the ball at full pace instead (:class:`ChaseBall`'s distribution).
+        """
         if play.observed is None:
             raise ValueError(f"{self.name}: the set play has no observed positions")
-        return float(self.predict(play).logpdf(play.observed).sum())
+        logp = self.predict(play).logpdf(play.observed)
+        if self.chaser > 0:
+            chase = ChaseBall(sigma0=self.sigma0, slack=self.slack, outlier=self.outlier,
+                              outlier_area=self.outlier_area, chaser=0.0)
+            logp = np.logaddexp(math.log1p(-self.chaser) + logp,
+                                math.log(self.chaser) + chase.predict(play).logpdf(play.observed))
+        return float(logp.sum())
 
     def with_pace(self, pace: float) -> MovementModel:
         """A copy of this model running at ``pace`` (0 < pace <= 1)."""
@@ -290,6 +313,9 @@ class ReturnToFormation(MovementModel):
         return f"ReturnToFormation(home={self.home.shape[0]} positions)"
 
 
-def standard_models(home: np.ndarray | Sequence[Sequence[float]]) -> list[MovementModel]:
-    """The five models with their defaults; ``home`` is the formation for the last one."""
-    return [Hold(), ChaseBall(), FallBack(), MarkNearest(), ReturnToFormation(home)]
+def standard_models(home: np.ndarray | Sequence[Sequence[float]], **common: Any
+                    ) -> list[MovementModel]:
+    """The five models with their defaults; ``home`` is the formation for the last one;
+    ``common`` are parameters given to all five (e.g. ``chaser=0.1``)."""
+    return [Hold(**common), ChaseBall(**common), FallBack(**common), MarkNearest(**common),
+            ReturnToFormation(home, **common)]

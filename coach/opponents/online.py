@@ -78,6 +78,7 @@ class RecognisingCoach(SensingCoach):
         self.eye_sent = False
         self.params = ServerParams()
         self.pos: list[np.ndarray] = []
+        self.vel: list[np.ndarray] = []
         self.ball: list[np.ndarray] = []
         self.modes: list[str] = []
         self.times: list[int] = []
@@ -98,6 +99,7 @@ class RecognisingCoach(SensingCoach):
 
     def _see(self, msg: dict[str, Any]) -> None:
         pos = np.full((22, 2), np.nan)
+        vel = np.zeros((22, 2))
         ball = np.zeros(2)
         ours = 0 if self.side == "l" else 11
         for obj in msg["objects"]:
@@ -107,9 +109,11 @@ class RecognisingCoach(SensingCoach):
                 mine = obj["team"] == self.p.team
                 k = obj["unum"] - 1 + (ours if mine else 11 - ours)
                 pos[k] = obj["x"], obj["y"]
+                vel[k] = obj["vx"], obj["vy"]
                 if not mine and obj.get("goalie"):
                     self.goalie = obj["unum"] - 1
         self.pos.append(pos)
+        self.vel.append(vel)
         self.ball.append(ball)
         self.modes.append(self.play_mode)
         self.times.append(int(msg["time"]))
@@ -140,7 +144,8 @@ class RecognisingCoach(SensingCoach):
             return  # someone was not on the pitch
         dyn = (PlayerDynamics.from_params(self.params),) * len(defenders)
         self.plays.append(observed_set_play(pos, ball, 0, self.p.delta, self.defending, dyn,
-                                            defenders, {"mode": self.modes[k], "time": self.times[k]}))
+                                            defenders, {"mode": self.modes[k], "time": self.times[k]},
+                                            vel=np.array(self.vel[k:k + 1])))
         self._recognise()
 
     # ---- recognition ----------------------------------------------------------------------------

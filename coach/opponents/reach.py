@@ -23,6 +23,12 @@ import numpy as np
 from domains.soccer.params import ServerParams
 
 
+#: Cycles a player keeps doing what it did before it reacts to a kick: it hears the new
+#: play mode in the next cycle's sensation, so the commands it sent for the kick's cycle
+#: are the old situation's (the protocol's sense-act delay).
+REACTION_CYCLES = 1
+
+
 @dataclass(frozen=True)
 class PlayerDynamics:
     """The parameters of a player's straight-line run at full power.
@@ -78,6 +84,25 @@ class PlayerDynamics:
             out[k] = v
             v *= self.decay
         return out
+
+    def carry(self, velocity: Any, cycles: int, reaction: int = REACTION_CYCLES) -> np.ndarray:
+        """How far a player's motion at the start carries it in ``cycles`` cycles, (..., 2).
+
+        ``velocity`` (..., 2) is its velocity as the server reports it (after
+        the cycle's decay).  For the first ``reaction`` cycles it keeps moving
+        as it was (a steady run: ``velocity / decay`` a cycle), since it acts
+        on the new situation only once it has sensed it; then it coasts, the
+        velocity decaying each cycle.  The player's own dashes after that add
+        to this by the linearity of the server's update (speed caps aside).
+        A player standing still carries nothing.
+        """
+        if cycles < 0 or reaction < 0:
+            raise ValueError(f"cycles and reaction must be >= 0, got {cycles} and {reaction}")
+        v = np.asarray(velocity, dtype=float)
+        steady = min(reaction, cycles)
+        coast = (1.0 - self.decay ** (cycles - steady)) / (1.0 - self.decay)
+        run = steady / self.decay if self.decay > 0 else 0.0
+        return v * (run + coast)
 
     def reach(self, cycles: int, initial_speed: float = 0.0) -> float:
         """The farthest a player can be from where it started after ``cycles`` cycles.

@@ -59,7 +59,9 @@ class SetPlay:
     row 0 at the start; ``goal`` is the point the opponents defend;
     ``dynamics`` gives each opponent's running dynamics (default: the
     server's default player); ``observed`` (n, 2) is where the opponents
-    were after ``delta`` cycles, or ``None`` for a situation to predict.
+    were after ``delta`` cycles, or ``None`` for a situation to predict;
+    ``velocity`` (n, 2) is each opponent's velocity at the start, as the
+    server reports it (default: standing still).
     """
 
     opponents: np.ndarray
@@ -71,6 +73,7 @@ class SetPlay:
     dynamics: tuple[PlayerDynamics, ...] = field(default=())
     roles: np.ndarray | None = None
     meta: dict[str, Any] = field(default_factory=dict)
+    velocity: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         opp = _points(self.opponents, "opponents")
@@ -85,6 +88,8 @@ class SetPlay:
         if n == 0:
             raise SetPlayError("set play: no opponents")
         observed = None if self.observed is None else _points(self.observed, "observed", n)
+        velocity = (np.zeros((n, 2)) if self.velocity is None
+                    else _points(self.velocity, "velocity", n))
         if self.attacker_path is None:
             path = np.broadcast_to(att, (delta + 1, *att.shape))
         else:
@@ -102,7 +107,7 @@ class SetPlay:
             raise SetPlayError(f"set play: roles must be {n} non-negative ints, got {self.roles!r}")
         for name, value in (("opponents", opp), ("roles", roles), ("attackers", att), ("ball", ball),
                             ("goal", goal), ("observed", observed), ("attacker_path", path),
-                            ("dynamics", tuple(dyn))):
+                            ("dynamics", tuple(dyn)), ("velocity", velocity)):
             object.__setattr__(self, name, value)
 
     @property
@@ -122,6 +127,11 @@ class SetPlay:
         """(n,) the farthest each opponent can be from its start after ``delta`` cycles."""
         return np.array([d.reach(self.delta) for d in self.dynamics])
 
+    def carry(self) -> np.ndarray:
+        """(n, 2) how far each opponent's motion at the start carries it in ``delta`` cycles
+        (:meth:`~coach.opponents.reach.PlayerDynamics.carry`; zero for one standing still)."""
+        return np.array([d.carry(v, self.delta) for d, v in zip(self.dynamics, self.velocity)])
+
     def steps(self) -> np.ndarray:
         """(n, delta) the distance each opponent can cover in each cycle, from rest."""
         return np.array([d.steps(self.delta) for d in self.dynamics])
@@ -140,7 +150,8 @@ def defended_goal(defending: str) -> np.ndarray:
 def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int, defending: str,
                       dynamics: Sequence[PlayerDynamics] = (),
                       defenders: Sequence[int] | None = None,
-                      meta: dict[str, Any] | None = None) -> SetPlay:
+                      meta: dict[str, Any] | None = None,
+                      vel: np.ndarray | None = None) -> SetPlay:
     """The set play taken at row ``start`` of a game's rows, observed ``delta`` rows later.
 
     ``pos`` (T, 22, 2) are the players' positions per row (left side's unums
@@ -148,7 +159,8 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
     is the last one before play resumes.  ``defenders`` are the defending
     side's players kept (0-based unum - 1; default all eleven), which are also
     their ``roles``; ``dynamics`` one per defender kept (default: the
-    server's default player).
+    server's default player); ``vel`` (T, 22, 2) the players' velocities per
+    row, of which row ``start`` gives the defenders' (default: standing).
     """
     team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
     keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
@@ -157,7 +169,8 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
         opponents=pos[start, team][keep], attackers=pos[start, other],
         ball=ball[start:end + 1], goal=defended_goal(defending),
         observed=pos[end, team][keep], attacker_path=pos[start:end + 1, other],
-        dynamics=tuple(dynamics), roles=keep, meta=dict(meta or {}))
+        dynamics=tuple(dynamics), roles=keep, meta=dict(meta or {}),
+        velocity=None if vel is None else vel[start, team][keep])
 
 
 def set_plays_from_log(log: RcgLog, defending: str, delta: int,
@@ -195,5 +208,6 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
         dyn = tuple(PlayerDynamics.from_params(params, types.get(int(tid)))
                     for tid in a["type_id"][k, dsl])
         plays.append(observed_set_play(a["pos"], a["ball"][:, 0:2], k, delta, defending, dyn,
-                                       meta={"mode": str(mode[k]), "time": int(a["time"][k])}))
+                                       meta={"mode": str(mode[k]), "time": int(a["time"][k])},
+                                       vel=a["vel"]))
     return plays
