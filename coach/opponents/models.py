@@ -61,8 +61,6 @@ from coach.opponents.setplay import GOAL_X, HALF_WIDTH, SetPlay
 
 #: The pitch with its 5 m margins, m^2 (the outlier component's support).
 OUTLIER_AREA = (2 * GOAL_X + 10.0) * (2 * HALF_WIDTH + 10.0)
-#: The chance that a defender goes for the ball whatever its team's model says: every team
-#: sends someone (its player first to the ball, by its own reckoning), about one of ten.
 
 
 @dataclass(frozen=True, eq=False)
@@ -167,14 +165,14 @@ class MovementModel(ABC):
 
     def predict_mean(self, play: SetPlay) -> np.ndarray:
         """(n, 2) the predicted positions after ``play.delta`` cycles (within reach): the
-        pursuit from where each opponent's motion at the start carries it (``play.carry()``)."""
-        return pursue(play.opponents + play.carry(), self.targets(play), self.pace * play.steps())
+        pursuit from where each opponent's motion at the start carries it (``play.carried()``)."""
+        return pursue(play.carried(), self.targets(play), self.pace * play.steps())
 
     def predict(self, play: SetPlay) -> PositionDistribution:
         """The distribution of every opponent's position after ``play.delta`` cycles."""
         reach = play.reach()
         sigma = np.sqrt(self.sigma0**2 + (self.growth * reach) ** 2)
-        return PositionDistribution(self.predict_mean(play), sigma, play.opponents + play.carry(),
+        return PositionDistribution(self.predict_mean(play), sigma, play.carried(),
                                     reach + self.slack, self.outlier, self.outlier_area)
 
     def log_likelihood(self, play: SetPlay) -> float:
@@ -210,12 +208,13 @@ def _fixed(play: SetPlay, points: np.ndarray) -> np.ndarray:
 
 
 class Hold(MovementModel):
-    """Every opponent stays where it stood when the set play was taken."""
+    """Every opponent stays where it stood when the set play was taken (or where its
+    momentum then carries it)."""
 
     name = "hold"
 
     def targets(self, play: SetPlay) -> np.ndarray:
-        return _fixed(play, play.opponents)
+        return _fixed(play, play.carried())
 
 
 class ChaseBall(MovementModel):
@@ -251,7 +250,7 @@ class FallBack(MovementModel):
         self.stop_distance = stop_distance
 
     def targets(self, play: SetPlay) -> np.ndarray:
-        away = play.opponents - play.goal
+        away = play.carried() - play.goal
         dist = np.hypot(away[:, 0], away[:, 1])
         keep = np.minimum(dist, self.stop_distance) / np.maximum(dist, 1e-12)
         return _fixed(play, play.goal + away * keep[:, None])
@@ -273,7 +272,7 @@ class MarkNearest(MovementModel):
 
     def targets(self, play: SetPlay) -> np.ndarray:
         if play.attackers.shape[0] == 0:
-            return _fixed(play, play.opponents)
+            return _fixed(play, play.carried())
         d = np.linalg.norm(play.opponents[:, None, :] - play.attackers[None, :, :], axis=2)
         nearest = np.argmin(d, axis=1)
         path = play.attacker_path[1:, nearest]  # (delta, n, 2)

@@ -18,10 +18,15 @@ models (:func:`~coach.opponents.models.standard_models`, the formation for
 so far).  Players turn before they run, so a model's pace is unknown: the
 posterior treats it as a nuisance parameter with a uniform prior over
 :data:`~coach.opponents.recognition.PACES` and sums it out (each model's likelihood of the set plays so
-far is its mean over the paces; ``hold`` does not depend on it).  Also
-reported, for comparison: each model at its maximum-likelihood pace
-(:func:`~coach.opponents.recognition.fit_pace`'s choice, ``_fitted``) and at
-full pace (``_full_pace``).  The first ``max_plays`` set plays count.
+far is its mean over the paces; ``hold`` does not depend on it).  The models
+start each opponent from where its motion at the kick carries it
+(``SetPlay.velocity``, from ``see_global``) and let each defender go for the
+ball with probability ``chaser`` (default 0.1: teams send their player first
+to the ball).  Also reported, for comparison: each model at its
+maximum-likelihood pace (:func:`~coach.opponents.recognition.fit_pace`'s
+choice, ``_fitted``), at full pace (``_full_pace``), and pace summed out with
+the models as the first S3 run had them -- no momentum, no chaser
+(``_still``).  The first ``max_plays`` set plays count.
 
 Reported metrics (``agents.<coach>.<name>`` in a study): ``set_plays`` and
 ``set_play_times`` (the game time at each kick),
@@ -30,12 +35,14 @@ one), ``paces``; and with ``truth`` -- the model the opponents' code follows,
 read only for these metrics -- ``correct`` (1 if the MAP model after ``k``
 set plays is the truth, ``k = 1..max_plays``; 0 for a ``k`` not reached),
 ``posterior_true``, ``correct_at_K`` for each ``K`` of ``report_at``, and the
-same for the fitted and full paces (``correct_fitted``,
-``correct_fitted_at_K``, ``correct_full_pace``, ``correct_full_pace_at_K``).
+same for the other three (``correct_fitted``, ``correct_fitted_at_K``,
+``correct_full_pace``, ``correct_full_pace_at_K``, ``correct_still``,
+``correct_still_at_K``).
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -64,6 +71,9 @@ class RecognisingParams(BaseModel):
     max_plays: int = Field(10, ge=1, le=200, description="set plays that count")
     truth: str | None = Field(None, description="the opponents' true model (for the metrics only)")
     report_at: list[int] = Field([1, 3, 5, 10], description="k of the correct_at_k metrics")
+    chaser: float = Field(0.1, ge=0.0, lt=1.0,
+                          description="the chance a defender goes for the ball whatever its "
+                                      "team's model (MovementModel's chaser)")
 
 
 class RecognisingCoach(SensingCoach):
@@ -88,6 +98,7 @@ class RecognisingCoach(SensingCoach):
         self.recognised: list[str] = []
         self.recognised_fitted: list[str] = []
         self.recognised_full: list[str] = []
+        self.recognised_still: list[str] = []
         self.posterior_true: list[float] = []
         self.posterior: dict[str, float] = {}
         self.paces: dict[str, float] = {}
@@ -156,18 +167,27 @@ class RecognisingCoach(SensingCoach):
         rows = pos[modes == "play_on"] if (modes == "play_on").any() else pos
         return np.nan_to_num(np.nanmean(rows[:, team], axis=0))
 
-    def _recognise(self) -> None:
-        models = standard_models(self._home())
-        # ll[m, p]: the summed log likelihood of every set play so far under model m at pace p
-        ll = np.array([[sum(m.with_pace(p).log_likelihood(play) for play in self.plays)
+    def _paced(self, plays: list[SetPlay], chaser: float) -> tuple[list[str], np.ndarray]:
+        """The models' names and ``ll[m, p]``: the summed log likelihood of ``plays`` under
+        model m at pace p (:data:`PACES`)."""
+        models = standard_models(self._home(), chaser=chaser)
+        ll = np.array([[sum(m.with_pace(p).log_likelihood(play) for play in plays)
                         for p in PACES] for m in models])
+        return [m.name for m in models], ll
+
+    def _recognise(self) -> None:
+        names, ll = self._paced(self.plays, self.p.chaser)
         marginal = logsumexp(ll, axis=1) - np.log(len(PACES))  # the pace summed out
         post = np.exp(marginal - logsumexp(marginal))
         best = np.argmax(ll, axis=1)  # each model's maximum-likelihood pace (ties: full pace)
-        names = [m.name for m in models]
         self.recognised.append(names[int(np.argmax(marginal))])
         self.recognised_fitted.append(names[int(np.argmax(ll.max(axis=1)))])
         self.recognised_full.append(names[int(np.argmax(ll[:, 0]))])
+        # the same, pace summed out, with the models as they were before momentum and the
+        # chaser (opponents standing at the kick, nobody going for the ball): for comparison
+        still = [replace(play, velocity=None) for play in self.plays]
+        _, ll_still = self._paced(still, 0.0)
+        self.recognised_still.append(names[int(np.argmax(logsumexp(ll_still, axis=1)))])
         self.posterior = {n: round(float(v), 6) for n, v in zip(names, post, strict=True)}
         self.paces = {n: PACES[int(b)] for n, b in zip(names, best, strict=True)}
         if self.p.truth is not None:
@@ -192,7 +212,8 @@ class RecognisingCoach(SensingCoach):
             return
         ctx.metric("posterior_true", self.posterior_true)
         for suffix, recognised in (("", self.recognised), ("_fitted", self.recognised_fitted),
-                                   ("_full_pace", self.recognised_full)):
+                                   ("_full_pace", self.recognised_full),
+                                   ("_still", self.recognised_still)):
             correct = self._correct(recognised)
             ctx.metric(f"correct{suffix}", correct)
             for k in self.p.report_at:

@@ -22,7 +22,6 @@ import numpy as np
 
 from domains.soccer.params import ServerParams
 
-
 #: Cycles a player keeps doing what it did before it reacts to a kick: it hears the new
 #: play mode in the next cycle's sensation, so the commands it sent for the kick's cycle
 #: are the old situation's (the protocol's sense-act delay).

@@ -130,7 +130,13 @@ class SetPlay:
     def carry(self) -> np.ndarray:
         """(n, 2) how far each opponent's motion at the start carries it in ``delta`` cycles
         (:meth:`~coach.opponents.reach.PlayerDynamics.carry`; zero for one standing still)."""
-        return np.array([d.carry(v, self.delta) for d, v in zip(self.dynamics, self.velocity)])
+        return np.array([d.carry(v, self.delta) for d, v in
+                         zip(self.dynamics, self.velocity, strict=True)])
+
+    def carried(self) -> np.ndarray:
+        """(n, 2) where each opponent's motion at the start alone takes it: the start plus
+        :meth:`carry`, where the models' movements begin."""
+        return self.opponents + self.carry()
 
     def steps(self) -> np.ndarray:
         """(n, delta) the distance each opponent can cover in each cycle, from rest."""

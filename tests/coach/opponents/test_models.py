@@ -30,6 +30,37 @@ def test_hold_predicts_the_start():
     assert Hold().predict_mean(p) == pytest.approx(p.opponents)
 
 
+def test_a_moving_opponent_starts_where_its_momentum_carries_it():
+    still = play()
+    moving = play(velocity=[[0.4, 0.0], [0.0, 0.0]])
+    carry = moving.carry()
+    assert carry[0, 0] > 1.0 and carry[0, 1] == 0.0 and carry[1] == pytest.approx([0.0, 0.0])
+    assert Hold().predict_mean(moving) == pytest.approx(moving.opponents + carry)
+    # the pursuit starts from the carried point; the reachable disk moves with it
+    chase = ChaseBall()
+    assert chase.predict_mean(moving)[1] == pytest.approx(chase.predict_mean(still)[1])
+    there = moving.carried()
+    assert (Hold().predict(moving).logpdf(there) > Hold().predict(still).logpdf(there) + 0.5)[0]
+    with pytest.raises(SetPlayError, match="velocity has 1 rows, expected 2"):
+        play(velocity=[[0.0, 0.0]])
+
+
+def test_with_a_chaser_an_opponent_may_go_for_the_ball_whatever_the_model():
+    p = play()
+    chased = p.with_observed(ChaseBall().predict_mean(p))  # both went for the ball
+    stood = p.with_observed(p.opponents)
+    hold, robust, chase = Hold(), Hold(chaser=0.1), ChaseBall()
+    # without the chaser a ball-chaser is an outlier to hold; with it, a tenth of a chaser
+    assert robust.log_likelihood(chased) > hold.log_likelihood(chased) + 5.0
+    assert robust.log_likelihood(chased) == pytest.approx(
+        chase.log_likelihood(chased) + 2 * np.log(0.1), abs=0.05)
+    # and standing costs at most log(1 / 0.9) an opponent
+    assert robust.log_likelihood(stood) >= hold.log_likelihood(stood) + 2 * np.log(0.9) - 1e-9
+    assert [m.chaser for m in standard_models(np.zeros((2, 2)), chaser=0.1)] == [0.1] * 5
+    with pytest.raises(ValueError, match="0 <= chaser < 1"):
+        Hold(chaser=1.0)
+
+
 def test_fall_back_runs_toward_the_goal_within_reach_and_stops_short_of_it():
     p = play(delta=60)
     mean = FallBack(stop_distance=16.5).predict_mean(p)

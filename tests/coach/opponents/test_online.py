@@ -63,6 +63,8 @@ def test_the_coach_observes_the_set_plays_the_log_shows_and_recognises_fall_back
     assert coach["set_plays"] >= 3
     assert coach["recognised"][-1] == "fall_back" and coach["correct_at_3"] == 1
     assert coach["posterior"]["fall_back"] > 0.99
+    # the models without momentum and chaser, reported beside, name it too
+    assert coach["correct_still_at_3"] == 1 and len(coach["correct_still"]) == 4
 
 
 def test_set_play_spots_stay_in_their_areas():

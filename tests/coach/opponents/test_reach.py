@@ -26,6 +26,26 @@ def test_steps_from_rest_follow_the_server_update():
     assert dyn.reach(10) == pytest.approx(steps[:10].sum())
 
 
+def test_carry_is_the_server_update_of_a_steady_runner_that_reacts_a_cycle_late():
+    """A player running steadily keeps dashing for the cycle before it reacts, then coasts:
+    the server's update (accelerate, move, decay) gives exactly what ``carry`` says."""
+    p = ServerParams()
+    dyn = PlayerDynamics.from_params(p)
+    accel = 0.6 * dyn.accel * np.array([0.8, -0.6])  # a steady jog along (0.8, -0.6)
+    vel = accel * p.player_decay / (1 - p.player_decay)  # its reported (decayed) velocity
+    for delta in (1, 2, 10):
+        pos, v = np.zeros(2), vel.copy()
+        for k in range(delta):
+            v = v + (accel if k == 0 else 0.0)  # one more dash as it was, then nothing
+            pos, v = pos + v, v * p.player_decay
+        assert dyn.carry(vel, delta) == pytest.approx(pos)
+    assert dyn.carry(np.zeros(2), 10) == pytest.approx([0.0, 0.0])
+    assert dyn.carry(vel, 10, reaction=0) == pytest.approx(
+        vel * (1 - p.player_decay ** 10) / (1 - p.player_decay))  # coasting only
+    with pytest.raises(ValueError, match="must be >= 0"):
+        dyn.carry(vel, -1)
+
+
 def test_reach_follows_the_parameters_not_constants():
     slow = PlayerDynamics.from_params(ServerParams().changed(player_speed_max=0.5))
     assert slow.steps(5).tolist() == pytest.approx([0.5] * 5)

@@ -20,6 +20,7 @@ def test_set_plays_start_when_play_resumes_and_are_observed_delta_later(chasers_
         assert p.opponents == pytest.approx(a["pos"][k, :11])
         assert p.observed == pytest.approx(a["pos"][k + 10, :11])
         assert p.attackers == pytest.approx(a["pos"][k, 11:])
+        assert p.velocity == pytest.approx(a["vel"][k, :11])  # the momentum at the kick
         assert p.ball.shape == (11, 2) and p.goal.tolist() == [-GOAL_X, 0.0]
         types = {t.id: t for t in log.player_types}
         assert p.dynamics[3] == PlayerDynamics.from_params(None, types[int(a["type_id"][k, 3])])
