@@ -20,16 +20,18 @@ What it does:
   without ``(think)`` it acts on each ``sense_body`` (the real-time server);
 * ends at ``time_over`` (or after ``--cycles``, or when the server is silent
   for ``--timeout`` s), sends ``(bye)`` and prints one JSON line: what it
-  received, what it sent, what the coach said, and its *lag*, the number of
-  cycles between a sensation and the ``sense_body`` that first counts the
-  ``turn_neck`` it answered with (1: the command took part in the next step).
+  received, what it sent, what the coach said.
 
-``--burn-ms MS`` burns that much CPU before each answer (a slow thinker).
+``--burn-ms MS`` burns that much CPU before an answer (a slow thinker), on
+every answer or with ``--burn-every N`` on every N-th; ``--tag`` adds
+``(say "bT")`` (burned) or ``(say "aT")`` to the answer to the ``sense_body``
+of time T, so the server's text log shows in which cycle each answer arrived.
 
 Usage::
 
     python3 examples/rcss_client.py --team NAME [--host 127.0.0.1] [--port 6000]
-        [--goalie] [--version 19] [--cycles N] [--timeout S] [--burn-ms MS]
+        [--goalie] [--version 19] [--cycles N] [--timeout S]
+        [--burn-ms MS [--burn-every N]] [--tag]
 """
 
 from __future__ import annotations
@@ -47,7 +49,6 @@ KICKABLE_SLACK = 0.05  # see distances are rounded to 0.1 m
 FORMATION = [(-50, 0), (-35, -20), (-35, -7), (-35, 7), (-35, 20), (-20, -25), (-20, -8),
              (-20, 8), (-20, 25), (-5, -10), (-5, 10)]
 REPOSITION_MODES = ("before_kick_off", "goal_l", "goal_r")
-LAG_GIVE_UP = 10  # cycles after which an uncounted turn_neck is taken as refused
 
 
 # ---- parsing ---------------------------------------------------------------------------------
@@ -183,10 +184,12 @@ class Player:
     """One client: socket, what it knows, what it decides."""
 
     def __init__(self, host: str, port: int, team: str, *, goalie: bool = False,
-                 version: float = 19, burn_ms: float = 0.0) -> None:
+                 version: float = 19, burn_ms: float = 0.0, burn_every: int = 1,
+                 tag: bool = False) -> None:
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.server = (host, port)
-        self.team, self.goalie, self.version, self.burn_ms = team, goalie, version, burn_ms
+        self.team, self.goalie, self.version = team, goalie, version
+        self.burn_ms, self.burn_every, self.tag = burn_ms, max(1, burn_every), tag
         self.side = ""
         self.unum = 0
         self.play_mode = ""
@@ -197,10 +200,8 @@ class Player:
         self.synch = False
         self.acted_for = -1  # sense_body time of the last answer
         self.moved_in = ""  # the play mode in which we last moved
-        self.pending: list[tuple[int, int]] = []  # (sensation time, turn_neck count expected)
-        self.necks_sent = 0
-        self.neck_base: int | None = None
-        self.lag: Counter = Counter()
+        self.answers = 0
+        self.burned = 0
         self.received: Counter = Counter()
         self.sent: Counter = Counter()
         self.errors: list[str] = []
@@ -270,16 +271,7 @@ class Player:
     def on_sense_body(self, body: dict) -> None:
         self.body = body
         self.last_time = body["time"]
-        necks = int(body.get("turn_neck", 0))
-        if self.neck_base is None:
-            self.neck_base = necks - self.necks_sent
-        while self.pending and necks - self.neck_base >= self.pending[0][1]:
-            sensed, _ = self.pending.pop(0)
-            self.lag[body["time"] - sensed] += 1
-        while self.pending and body["time"] - self.pending[0][0] > LAG_GIVE_UP:
-            self.pending.pop(0)  # refused or lost: later answers count one fewer
-            self.neck_base -= 1
-            self.lag["lost"] += 1
+        self.acted_for = -1  # a new sensation (the time repeats before kick-off)
         if not self.synch:
             self.act()
 
@@ -295,17 +287,19 @@ class Player:
 
     # -- deciding
     def act(self) -> None:
-        if self.body is None or self.body["time"] == self.acted_for:
-            return
+        if self.body is None or self.acted_for == self.body["time"]:
+            return  # this sensation has been answered
         self.acted_for = self.body["time"]
-        if self.burn_ms:
+        burn = self.burn_ms > 0 and self.answers % self.burn_every == 0
+        if burn:
             end = time.process_time() + self.burn_ms / 1000
             while time.process_time() < end:
                 pass
+            self.burned += 1
+        self.answers += 1
         self.send(self.decide())
-        self.send("(turn_neck 0)")  # counted in sense_body: measures the lag
-        self.necks_sent += 1
-        self.pending.append((self.body["time"], self.necks_sent))
+        if self.tag:
+            self.send(f'(say "{"b" if burn else "a"}{self.body["time"]}")')
 
     def decide(self) -> str:
         """One body command for the current play mode and the latest ``see``."""
@@ -349,8 +343,7 @@ class Player:
             "team": self.team, "side": self.side, "unum": self.unum, "last_time": self.last_time,
             "synch": self.synch, "received": dict(self.received), "sent": dict(self.sent),
             "coach": self.coach[:20], "coach_heard": len(self.coach),
-            "lag": {str(k): self.lag[k] for k in sorted(self.lag, key=lambda k: (str(k) == "lost",
-                                                                             str(k).zfill(9)))},
+            "answers": self.answers, "burned": self.burned,
             "errors": self.errors[:20], "error_count": len(self.errors),
         }
 
@@ -366,10 +359,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=10.0,
                     help="seconds of silence from the server before giving up")
     ap.add_argument("--burn-ms", type=float, default=0.0,
-                    help="CPU milliseconds to burn before each answer")
+                    help="CPU milliseconds to burn before an answer")
+    ap.add_argument("--burn-every", type=int, default=1, metavar="N",
+                    help="burn before every N-th answer only (default 1: every answer)")
+    ap.add_argument("--tag", action="store_true",
+                    help='add (say "bT") (burned) or (say "aT") to the answer to the '
+                    "sense_body of time T")
     args = ap.parse_args(argv)
     player = Player(args.host, args.port, args.team, goalie=args.goalie, version=args.version,
-                    burn_ms=args.burn_ms)
+                    burn_ms=args.burn_ms, burn_every=args.burn_every, tag=args.tag)
     try:
         player.connect(args.timeout)
     except (ConnectionError, OSError) as exc:

@@ -4,6 +4,7 @@
 
     mpades soccer match --left TEAM --right TEAM [--coach NAME | --advice FILE] --seed N --out DIR
         [--set K=V ...] [--think measured [--cpu-scale S] | --think replay --replay RUN] [--trace]
+        (TEAM also cmd:COMMAND, an external team launched: domains.soccer.net.launch)
     mpades soccer script FILE --out DIR [--cycles N] [--seed N] [--set K=V ...]
     mpades soccer view GAME.rcg|--live HOST:PORT [--port N] [--host H] [--no-browser]
     mpades soccer serve [--host H] [--port N] [--mode synch|realtime] [--left TEAM] [--right TEAM]
@@ -33,7 +34,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     ssub.required = True
 
     m = ssub.add_parser("match", help="play a game and print the score and statistics")
-    m.add_argument("--left", required=True, help="left team (statues, chasers, or module:function)")
+    m.add_argument("--left", required=True, help="left team (statues, chasers, or module:function), "
+                   "or an external team's command: cmd:./start.sh -h {host} -p {port} ...")
     m.add_argument("--right", required=True, help="right team")
     m.add_argument("--coach", action="append", default=[], metavar="NAME",
                    help="online coach for the left team (NAME), or SIDE=NAME (l=NAME, r=NAME), "
@@ -49,15 +51,18 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="what the players are sent: the server's text or structured data "
                    "(default: each team's own choice)")
     m.add_argument("--trace", action="store_true", help="also write the mpades trace")
-    m.add_argument("--think", choices=("declared", "measured", "replay"), default="declared",
+    m.add_argument("--think", choices=("declared", "measured", "replay"), default=None,
                    help="what a think cycle costs in simulated time: nothing (declared, the "
-                   "default), its CPU time (measured; `mpades profile OUT` shows it), or what an "
-                   "earlier run's trace recorded (replay --replay RUN)")
+                   "default for our teams), its CPU time (measured, the default for cmd: teams, "
+                   "whose processes' CPU time is read; `mpades profile OUT` shows it), or what an "
+                   "earlier run's trace recorded (replay --replay RUN; not for cmd: teams)")
     m.add_argument("--cpu-scale", type=float, default=None, metavar="S",
                    help="with --think measured: simulated seconds per CPU second (default 1)")
     m.add_argument("--replay", metavar="RUN", help="with --think replay: the earlier run's "
                    "folder or trace.jsonl (it was played with --trace)")
     m.add_argument("--json", action="store_true", help="print the summary as JSON")
+    m.add_argument("--done-timeout", type=float, default=1.25, metavar="S",
+                   help="teams given as cmd:COMMAND: seconds to wait for a client's (done)")
     m.set_defaults(func=cmd_match)
 
     s = ssub.add_parser("script", help="run a scripted scenario (JSON lines) and write its .rcg")
@@ -218,8 +223,13 @@ def _advice(specs: list[str]) -> dict[str, list[tuple[int, str]]]:
 
 
 def cmd_match(args: argparse.Namespace) -> int:
+    from domains.soccer.net.launch import is_command
     from domains.soccer.teams import TeamError
 
+    if is_command(args.left) or is_command(args.right):
+        from domains.soccer.net.launch import cmd_match_launched
+
+        return cmd_match_launched(args)
     out = Path(args.out)
     world = _world_params(args.set, out)
     coaches, advice = _coaches(args.coach), _advice(args.advice)

@@ -63,6 +63,7 @@ from typing import TYPE_CHECKING, Any
 from domains.soccer.net import udp
 from domains.soccer.net.desk import ILLEGAL_FORM, InitPorts, Monitor
 from mpades.agent import Agent, ThinkContext
+from mpades.config import ConfigError
 from mpades.hosts import store_result
 
 if TYPE_CHECKING:
@@ -141,6 +142,8 @@ class Gateway(InitPorts):
         self.cycle_s = cycle_s
         self.max_datagrams = max_datagrams
         self.cpu_meter = cpu_meter
+        #: checked while waiting for players: a message ends the wait as a ConfigError
+        self.abort_wait: Callable[[], str | None] | None = None
         self.log = log or (lambda line: None)
         self.stats = GatewayStats()
         self._sel = selectors.DefaultSelector()
@@ -181,6 +184,8 @@ class Gateway(InitPorts):
         r = self.remotes.get(state.name)
         if r is None or r.gone:
             return
+        # read before sending: the client starts thinking as the first datagram arrives
+        r.cpu_start = self._cpu(r)
         for msg in sensation or ():
             self._send(r, msg)
         world = self.world
@@ -192,7 +197,6 @@ class Gateway(InitPorts):
             self._send(r, "(think)")
         r.done = not (self.mode == "synch" and eye and r.waited)
         r.sent_at = time.monotonic()
-        r.cpu_start = self._cpu(r)
         r.received = 0
         r.flooded = False
 
@@ -244,6 +248,9 @@ class Gateway(InitPorts):
         self.world = world
         end = time.monotonic() + self.connect_timeout_s
         while self._free["player"] and time.monotonic() < end:
+            why = self.abort_wait() if self.abort_wait is not None else None
+            if why:  # e.g. a launched team's command failed: nobody will come
+                raise ConfigError(why)
             self._pump(min(0.5, max(end - time.monotonic(), 0)))
         if self._free["player"]:
             self.log(f"{len(self._free['player'])} player slots still free after "

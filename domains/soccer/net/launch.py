@@ -49,9 +49,10 @@ import signal
 import string
 import subprocess
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 from domains.soccer.net.cpu import ProcessCpu, ProcessTable, proc_stat
 
@@ -174,7 +175,8 @@ class Launcher:
         self.grace_s = grace_s
         self.start_timeout_s = start_timeout_s
         self.launched: list[Launched] = []
-        self.table = ProcessTable(rescan_s=0.0)
+        # meters rescan the pid list at most every 20 ms; lookups and ending force a rescan
+        self.table = ProcessTable(rescan_s=0.02)
 
     def __enter__(self) -> Launcher:
         return self
@@ -219,8 +221,22 @@ class Launcher:
                 return
             time.sleep(0.005)
 
+    def wait_for_sockets(self, started: list[Launched]) -> None:
+        """Wait until each of ``started`` holds a socket and (a team script) no further
+        process of it has opened one for 0.5 s; at most ``start_timeout_s``."""
+        deadline = time.monotonic() + self.start_timeout_s
+        seen, quiet_since = 0, time.monotonic()
+        while time.monotonic() < deadline:
+            holders = [pid for s in started for pid in self._tree(s.proc.pid) if _sockets_of(pid)]
+            if len(holders) > seen:
+                seen, quiet_since = len(holders), time.monotonic()
+            covered = all(any(h in self._tree(s.proc.pid) for h in holders) for s in started)
+            if covered and time.monotonic() - quiet_since >= 0.5:
+                return
+            time.sleep(0.02)
+
     def _tree(self, pid: int) -> list[int]:
-        self.table.refresh()
+        self.table.refresh(force=True)
         return [pid, *self.table.descendants(pid)]
 
     def failed(self) -> str | None:
@@ -257,6 +273,25 @@ class Launcher:
             return ProcessCpu(pid, table=self.table)
         except RuntimeError:
             return None  # it has just exited
+
+    def cpu_meter(self, addr_of: Callable[[str], tuple[str, int] | None]
+                  ) -> Callable[[str], int | None]:
+        """The gateway's ``cpu_meter``: slot -> CPU ns of the process behind the slot's client
+        (``addr_of(slot)`` is the client's address), or None for a client not launched here.
+        The process is looked up once per client address."""
+        meters: dict[tuple[str, tuple[str, int]], ProcessCpu | None] = {}
+
+        def read(slot: str) -> int | None:
+            addr = addr_of(slot)
+            if addr is None:
+                return None
+            key = (slot, addr)
+            if key not in meters:
+                meters[key] = self.meter(addr[1])
+            meter = meters[key]
+            return meter.read_ns() if meter is not None else None
+
+        return read
 
     # ---- ending --------------------------------------------------------------------------------
 
@@ -312,3 +347,84 @@ def _last_line(path: Path, limit: int = 200) -> str:
     except OSError:
         return ""
     return lines[-1][:limit] if lines else ""
+
+
+# ---- served games with launched teams ------------------------------------------------------
+
+
+def launched_commands(left: str | None, right: str | None) -> dict[str, TeamCommand]:
+    """The sides given as team commands, parsed (``"l"``/``"r"`` -> command)."""
+    out = {}
+    for side, flag, spec in (("l", "--left", left), ("r", "--right", right)):
+        if spec is not None and is_command(spec):
+            out[side] = TeamCommand.parse(spec, flag)
+    return out
+
+#: the ``{team}`` of a launched side
+TEAM_NAMES = {"l": "left", "r": "right"}
+
+
+def serve_launched(config: dict, out: Path, gateway: Any,
+                   commands: dict[str, TeamCommand]) -> dict[str, Any]:
+    """Play the served game of ``config`` through ``gateway`` with the sides in ``commands``
+    (``"l"``/``"r"`` -> command) launched here, once the gateway listens: the left first,
+    the right once the left's processes have opened their sockets (so the left team
+    connects first and gets the left side).  Their clients' CPU time is the gateway's
+    ``cpu_meter``; a command that fails before its players connect ends the wait with its
+    one-line error.  Every launched process is ended when the game is (or on any error).
+    """
+    from domains.soccer.net.serve import serve
+
+    host = "127.0.0.1" if gateway.host in ("", "0.0.0.0") else gateway.host
+    launcher = Launcher(host, gateway.ports[0], out, coach_port=gateway.ports[1],
+                        olcoach_port=gateway.ports[2])
+    try:
+        sides = [side for side in ("l", "r") if side in commands]
+        for i, side in enumerate(sides):
+            started = launcher.start(commands[side], side, TEAM_NAMES[side])
+            if i + 1 < len(sides):
+                launcher.wait_for_sockets(started)
+        gateway.cpu_meter = launcher.cpu_meter(
+            lambda slot: gateway.remotes[slot].addr if slot in gateway.remotes else None)
+        gateway.abort_wait = launcher.failed
+        return serve(config, out, gateway)
+    finally:
+        launcher.close()
+
+
+def cmd_match_launched(args: Any) -> int:
+    """``mpades soccer match`` with a side given as ``cmd:COMMAND``: a synch-mode served game
+    on free loopback ports, the commands launched with those ports filled in."""
+    import json
+    import sys
+
+    from domains.soccer.cli import _coaches, _world_params, print_match
+    from domains.soccer.net.gateway import Gateway
+    from domains.soccer.net.serve import launched_think, serve_config
+    from domains.soccer.teams import TeamError
+    from mpades.cli import UserError
+
+    if args.advice:
+        raise UserError("--advice is for our in-process coaches; with a cmd: team use --coach "
+                        "or mpades soccer serve")
+    out = Path(args.out)
+    world = _world_params(args.set, out)
+    try:
+        commands = launched_commands(args.left, args.right)
+        config = serve_config(args.left, args.right, mode="synch", seed=args.seed,
+                              coaches=_coaches(args.coach), world=world, trace=args.trace,
+                              launched_think=launched_think(args))
+    except (TeamError, LaunchError) as exc:
+        raise UserError(str(exc)) from None
+    gateway = Gateway("127.0.0.1", (0, 0, 0), mode="synch", done_timeout_s=args.done_timeout,
+                      connect_timeout_s=30.0,
+                      log=lambda line: print(line, file=sys.stderr, flush=True))
+    try:
+        summary = serve_launched(config, out, gateway, commands)
+    except LaunchError as exc:
+        raise UserError(str(exc)) from None
+    if args.json:
+        print(json.dumps(summary["metrics"], indent=2))
+        return 0
+    print_match(summary, out)
+    return 0

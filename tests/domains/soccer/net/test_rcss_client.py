@@ -10,6 +10,7 @@ import socket
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -126,15 +127,20 @@ def test_decide_chases_turns_and_kicks_towards_the_goal():
     assert p.decide() == "(turn 0)"
 
 
-def test_lag_counts_cycles_until_the_turn_neck_is_counted():
+def test_burns_on_every_nth_answer_and_tags_answers(monkeypatch):
     p = _player()
-    for t, necks in ((0, 0), (1, 1), (2, 1), (3, 2), (4, 4)):
-        p.handle(f"(sense_body {t} (turn_neck {necks}))")  # realtime: it answers each one
-    # answers to 0 counted at 1 (lag 1), to 1 at 3 (lag 2), to 2 at 4 (lag 2), to 3 at 4
-    assert p.lag == {1: 2, 2: 2}
-    for t in range(5, 17):  # its turn_necks are no longer counted (refused): given up on
-        p.handle(f"(sense_body {t} (turn_neck 4))")
-    assert p.lag["lost"] == 2 and len(p.pending) == 11  # answers to 6..16 still wait
+    p.burn_ms, p.burn_every, p.tag = 20, 2, True
+    sent = []
+    monkeypatch.setattr(p, "send", sent.append)
+    t0 = time.process_time()
+    for t in range(4):
+        p.handle(f"(sense_body {t} (turn_neck 0))")  # realtime: it answers each one
+        p.handle("(think)")  # synch from here on: answered once, with (done)
+    assert p.answers == 4 and p.burned == 2
+    assert time.process_time() - t0 >= 0.04
+    tags = [s for s in sent if s.startswith("(say")]
+    assert tags == ['(say "b0")', '(say "a1")', '(say "b2")', '(say "a3")']
+    assert sent.count("(done)") == 4
 
 
 def _peer(script, results):
@@ -190,13 +196,13 @@ def test_handshake_follows_the_reply_port_and_answers_think_with_done():
     assert all(where == "own-port" for where, _ in results[1:])
     assert sent[:2] == ["(clang (ver 7 8))", "(change_view narrow)"]
     # cycle 0 before kick-off: move; cycle 1 in play_on with the ball at 0.5 m: kick
-    assert sent[2:5] == ["(move -35 7)", "(turn_neck 0)", "(done)"]
-    assert sent[5].startswith("(kick ") and sent[6:8] == ["(turn_neck 0)", "(done)"]
+    assert sent[2:4] == ["(move -35 7)", "(done)"]
+    assert sent[4].startswith("(kick ") and sent[5] == "(done)"
     assert sent[-1] == "(bye)"
     summary = json.loads(out.stdout)
     assert (summary["side"], summary["unum"], summary["synch"]) == ("r", 4, True)
     assert summary["coach"] == ['(freeform "go")']
-    assert summary["lag"] == {"1": 1}
+    assert summary["answers"] == 2
     assert summary["received"]["think"] == 2 and summary["received"]["see"] == 1
 
 
