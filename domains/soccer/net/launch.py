@@ -127,7 +127,8 @@ class Launched:
 
     def describe(self) -> str:
         who = f"{self.side} team" + (f" player {self.unum}" if self.unum else "")
-        return f"{who} command {shlex.join(self.argv)!r} (pid {self.proc.pid})"
+        line = shlex.join(self.argv)
+        return f"{who} command `{line if len(line) <= 80 else line[:77] + '...'}` (pid {self.proc.pid})"
 
 
 def _udp_inodes(port: int) -> set[int]:

@@ -144,7 +144,7 @@ def test_a_command_that_fails_is_reported_with_its_last_words(tmp_path):
             time.sleep(0.01)
         message = launcher.failed()
     assert message is not None and message.endswith("exited with code 3: cannot find librcsc")
-    assert message.startswith("l team command ")
+    assert message.startswith("l team command `")
 
 
 def test_close_is_safe_to_repeat_and_leaves_other_processes_alone(tmp_path):

@@ -112,3 +112,18 @@ def test_the_protocol_client_connects_sees_dashes_kicks_and_hears_the_coach(
     assert "Recv left_" in text and ": (kick " in text and ": (dash 80)" in text
     game = read_rcg(next(tmp_path.glob("*.rcg")))
     assert max(abs(show.ball[0]) + abs(show.ball[1]) for show in game.shows) > 0.5  # kicked
+
+
+def test_a_team_command_that_fails_ends_the_match_with_one_line(tmp_path: Path, capsys) -> None:
+    fail = f"cmd:{sys.executable} -c \"import sys; print('no librcsc here'); sys.exit(3)\""
+    code = main(["soccer", "match", "--left", fail, "--right", "statues", "--out", str(tmp_path)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1
+    assert err[0].startswith("mpades soccer: error: l team command `")
+    assert err[0].endswith("exited with code 3: no librcsc here")
+    code = main(["soccer", "match", "--left", "cmd:./no-such-start.sh {port}", "--right",
+                 "statues", "--out", str(tmp_path)])
+    assert code == 2
+    assert capsys.readouterr().err.strip() == (
+        "mpades soccer: error: l team: cannot start './no-such-start.sh': "
+        "No such file or directory")
