@@ -210,31 +210,24 @@ class Launcher:
             self.launched.append(launched)
             started.append(launched)
             if command.count is not None and i + 1 < command.count:
-                self._wait_for_socket(launched)
+                self.wait_for_sockets([launched], settle_s=0.0)
         return started
 
-    def _wait_for_socket(self, launched: Launched) -> None:
-        """Wait until ``launched`` (or a descendant) holds a socket, so that the next player
-        connects after it; gives up after ``start_timeout_s`` (or if it exits)."""
-        deadline = time.monotonic() + self.start_timeout_s
-        while time.monotonic() < deadline and launched.proc.poll() is None:
-            if any(_sockets_of(pid) for pid in self._tree(launched.proc.pid)):
-                return
-            time.sleep(0.005)
-
-    def wait_for_sockets(self, started: list[Launched]) -> None:
-        """Wait until each of ``started`` holds a socket and (a team script) no further
-        process of it has opened one for 0.5 s; at most ``start_timeout_s``."""
+    def wait_for_sockets(self, started: list[Launched], settle_s: float = 0.5) -> None:
+        """Wait until each of ``started`` (or a descendant) holds a socket and no further
+        process of theirs has opened one for ``settle_s`` (a team script starting its
+        players); gives up after ``start_timeout_s`` or once they have all exited."""
         deadline = time.monotonic() + self.start_timeout_s
         seen, quiet_since = 0, time.monotonic()
-        while time.monotonic() < deadline:
-            holders = [pid for s in started for pid in self._tree(s.proc.pid) if _sockets_of(pid)]
-            if len(holders) > seen:
-                seen, quiet_since = len(holders), time.monotonic()
-            covered = all(any(h in self._tree(s.proc.pid) for h in holders) for s in started)
-            if covered and time.monotonic() - quiet_since >= 0.5:
+        while time.monotonic() < deadline and any(s.proc.poll() is None for s in started):
+            trees = [self._tree(s.proc.pid) for s in started]
+            holders = [[pid for pid in tree if _sockets_of(pid)] for tree in trees]
+            count = sum(len(h) for h in holders)
+            if count > seen:
+                seen, quiet_since = count, time.monotonic()
+            if all(holders) and time.monotonic() - quiet_since >= settle_s:
                 return
-            time.sleep(0.02)
+            time.sleep(0.005 if settle_s == 0 else 0.02)
 
     def _tree(self, pid: int) -> list[int]:
         self.table.refresh(force=True)
@@ -394,38 +387,16 @@ def serve_launched(config: dict, out: Path, gateway: Any,
 
 
 def cmd_match_launched(args: Any) -> int:
-    """``mpades soccer match`` with a side given as ``cmd:COMMAND``: a synch-mode served game
-    on free loopback ports, the commands launched with those ports filled in."""
-    import json
-    import sys
+    """``mpades soccer match`` with a side given as ``cmd:COMMAND``: ``mpades soccer serve``
+    in synch mode on free loopback ports, the commands launched with those ports."""
+    import argparse
 
-    from domains.soccer.cli import _coaches, _world_params, print_match
-    from domains.soccer.net.gateway import Gateway
-    from domains.soccer.net.serve import launched_think, serve_config
-    from domains.soccer.teams import TeamError
+    from domains.soccer.net.serve import cmd_serve
     from mpades.cli import UserError
 
     if args.advice:
         raise UserError("--advice is for our in-process coaches; with a cmd: team use --coach "
                         "or mpades soccer serve")
-    out = Path(args.out)
-    world = _world_params(args.set, out)
-    try:
-        commands = launched_commands(args.left, args.right)
-        config = serve_config(args.left, args.right, mode="synch", seed=args.seed,
-                              coaches=_coaches(args.coach), world=world, trace=args.trace,
-                              launched_think=launched_think(args))
-    except (TeamError, LaunchError) as exc:
-        raise UserError(str(exc)) from None
-    gateway = Gateway("127.0.0.1", (0, 0, 0), mode="synch", done_timeout_s=args.done_timeout,
-                      connect_timeout_s=30.0,
-                      log=lambda line: print(line, file=sys.stderr, flush=True))
-    try:
-        summary = serve_launched(config, out, gateway, commands)
-    except LaunchError as exc:
-        raise UserError(str(exc)) from None
-    if args.json:
-        print(json.dumps(summary["metrics"], indent=2))
-        return 0
-    print_match(summary, out)
-    return 0
+    served = argparse.Namespace(**vars(args), host="127.0.0.1", port=0, mode="synch",
+                                connect_timeout=30.0, quiet=False)
+    return cmd_serve(served)
