@@ -49,9 +49,10 @@ import signal
 import string
 import subprocess
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 from domains.soccer.net.cpu import ProcessCpu, ProcessTable, proc_stat
 
@@ -126,7 +127,8 @@ class Launched:
 
     def describe(self) -> str:
         who = f"{self.side} team" + (f" player {self.unum}" if self.unum else "")
-        return f"{who} command {shlex.join(self.argv)!r} (pid {self.proc.pid})"
+        line = shlex.join(self.argv)
+        return f"{who} command `{line if len(line) <= 80 else line[:77] + '...'}` (pid {self.proc.pid})"
 
 
 def _udp_inodes(port: int) -> set[int]:
@@ -174,7 +176,8 @@ class Launcher:
         self.grace_s = grace_s
         self.start_timeout_s = start_timeout_s
         self.launched: list[Launched] = []
-        self.table = ProcessTable(rescan_s=0.0)
+        # meters rescan the pid list at most every 20 ms; lookups and ending force a rescan
+        self.table = ProcessTable(rescan_s=0.02)
 
     def __enter__(self) -> Launcher:
         return self
@@ -207,20 +210,27 @@ class Launcher:
             self.launched.append(launched)
             started.append(launched)
             if command.count is not None and i + 1 < command.count:
-                self._wait_for_socket(launched)
+                self.wait_for_sockets([launched], settle_s=0.0)
         return started
 
-    def _wait_for_socket(self, launched: Launched) -> None:
-        """Wait until ``launched`` (or a descendant) holds a socket, so that the next player
-        connects after it; gives up after ``start_timeout_s`` (or if it exits)."""
+    def wait_for_sockets(self, started: list[Launched], settle_s: float = 0.5) -> None:
+        """Wait until each of ``started`` (or a descendant) holds a socket and no further
+        process of theirs has opened one for ``settle_s`` (a team script starting its
+        players); gives up after ``start_timeout_s`` or once they have all exited."""
         deadline = time.monotonic() + self.start_timeout_s
-        while time.monotonic() < deadline and launched.proc.poll() is None:
-            if any(_sockets_of(pid) for pid in self._tree(launched.proc.pid)):
+        seen, quiet_since = 0, time.monotonic()
+        while time.monotonic() < deadline and any(s.proc.poll() is None for s in started):
+            trees = [self._tree(s.proc.pid) for s in started]
+            holders = [[pid for pid in tree if _sockets_of(pid)] for tree in trees]
+            count = sum(len(h) for h in holders)
+            if count > seen:
+                seen, quiet_since = count, time.monotonic()
+            if all(holders) and time.monotonic() - quiet_since >= settle_s:
                 return
-            time.sleep(0.005)
+            time.sleep(0.005 if settle_s == 0 else 0.02)
 
     def _tree(self, pid: int) -> list[int]:
-        self.table.refresh()
+        self.table.refresh(force=True)
         return [pid, *self.table.descendants(pid)]
 
     def failed(self) -> str | None:
@@ -257,6 +267,25 @@ class Launcher:
             return ProcessCpu(pid, table=self.table)
         except RuntimeError:
             return None  # it has just exited
+
+    def cpu_meter(self, addr_of: Callable[[str], tuple[str, int] | None]
+                  ) -> Callable[[str], int | None]:
+        """The gateway's ``cpu_meter``: slot -> CPU ns of the process behind the slot's client
+        (``addr_of(slot)`` is the client's address), or None for a client not launched here.
+        The process is looked up once per client address."""
+        meters: dict[tuple[str, tuple[str, int]], ProcessCpu | None] = {}
+
+        def read(slot: str) -> int | None:
+            addr = addr_of(slot)
+            if addr is None:
+                return None
+            key = (slot, addr)
+            if key not in meters:
+                meters[key] = self.meter(addr[1])
+            meter = meters[key]
+            return meter.read_ns() if meter is not None else None
+
+        return read
 
     # ---- ending --------------------------------------------------------------------------------
 
@@ -312,3 +341,62 @@ def _last_line(path: Path, limit: int = 200) -> str:
     except OSError:
         return ""
     return lines[-1][:limit] if lines else ""
+
+
+# ---- served games with launched teams ------------------------------------------------------
+
+
+def launched_commands(left: str | None, right: str | None) -> dict[str, TeamCommand]:
+    """The sides given as team commands, parsed (``"l"``/``"r"`` -> command)."""
+    out = {}
+    for side, flag, spec in (("l", "--left", left), ("r", "--right", right)):
+        if spec is not None and is_command(spec):
+            out[side] = TeamCommand.parse(spec, flag)
+    return out
+
+#: the ``{team}`` of a launched side
+TEAM_NAMES = {"l": "left", "r": "right"}
+
+
+def serve_launched(config: dict, out: Path, gateway: Any,
+                   commands: dict[str, TeamCommand]) -> dict[str, Any]:
+    """Play the served game of ``config`` through ``gateway`` with the sides in ``commands``
+    (``"l"``/``"r"`` -> command) launched here, once the gateway listens: the left first,
+    the right once the left's processes have opened their sockets (so the left team
+    connects first and gets the left side).  Their clients' CPU time is the gateway's
+    ``cpu_meter``; a command that fails before its players connect ends the wait with its
+    one-line error.  Every launched process is ended when the game is (or on any error).
+    """
+    from domains.soccer.net.serve import serve
+
+    host = "127.0.0.1" if gateway.host in ("", "0.0.0.0") else gateway.host
+    launcher = Launcher(host, gateway.ports[0], out, coach_port=gateway.ports[1],
+                        olcoach_port=gateway.ports[2])
+    try:
+        sides = [side for side in ("l", "r") if side in commands]
+        for i, side in enumerate(sides):
+            started = launcher.start(commands[side], side, TEAM_NAMES[side])
+            if i + 1 < len(sides):
+                launcher.wait_for_sockets(started)
+        gateway.cpu_meter = launcher.cpu_meter(
+            lambda slot: gateway.remotes[slot].addr if slot in gateway.remotes else None)
+        gateway.abort_wait = launcher.failed
+        return serve(config, out, gateway)
+    finally:
+        launcher.close()
+
+
+def cmd_match_launched(args: Any) -> int:
+    """``mpades soccer match`` with a side given as ``cmd:COMMAND``: ``mpades soccer serve``
+    in synch mode on free loopback ports, the commands launched with those ports."""
+    import argparse
+
+    from domains.soccer.net.serve import cmd_serve
+    from mpades.cli import UserError
+
+    if args.advice:
+        raise UserError("--advice is for our in-process coaches; with a cmd: team use --coach "
+                        "or mpades soccer serve")
+    served = argparse.Namespace(**vars(args), host="127.0.0.1", port=0, mode="synch",
+                                connect_timeout=30.0, quiet=False)
+    return cmd_serve(served)
