@@ -261,14 +261,19 @@ class MarkNearest(MovementModel):
 
     It aims at the point ``distance`` metres from that attacker toward the
     defended goal, following the attacker's path cycle by cycle.  Several
-    opponents may mark the same attacker.  Without attackers it holds.
+    opponents may mark the same attacker.  Without attackers it holds, and so
+    does an opponent whose nearest attacker is more than ``within`` metres away
+    (``None``: no limit) -- a defender marks in its own zone.
     """
 
     name = "mark_nearest"
 
-    def __init__(self, distance: float = 1.5, **kwargs: Any) -> None:
+    def __init__(self, distance: float = 1.5, within: float | None = None, **kwargs: Any
+                 ) -> None:
         super().__init__(**kwargs)
-        self.distance = distance
+        if within is not None and within <= 0:
+            raise ValueError(f"mark_nearest: within must be > 0 or None, got {within}")
+        self.distance, self.within = distance, within
 
     def targets(self, play: SetPlay) -> np.ndarray:
         if play.attackers.shape[0] == 0:
@@ -278,7 +283,11 @@ class MarkNearest(MovementModel):
         path = play.attacker_path[1:, nearest]  # (delta, n, 2)
         toward = play.goal - path
         norm = np.maximum(np.linalg.norm(toward, axis=2, keepdims=True), 1e-12)
-        return path + toward / norm * np.minimum(self.distance, norm)
+        targets = path + toward / norm * np.minimum(self.distance, norm)
+        if self.within is not None:
+            far = d[np.arange(len(nearest)), nearest] > self.within
+            targets[:, far] = play.carried()[far]
+        return targets
 
 
 class ReturnToFormation(MovementModel):
@@ -312,9 +321,10 @@ class ReturnToFormation(MovementModel):
         return f"ReturnToFormation(home={self.home.shape[0]} positions)"
 
 
-def standard_models(home: np.ndarray | Sequence[Sequence[float]], **common: Any
-                    ) -> list[MovementModel]:
-    """The five models with their defaults; ``home`` is the formation for the last one;
-    ``common`` are parameters given to all five (e.g. ``chaser=0.1``)."""
-    return [Hold(**common), ChaseBall(**common), FallBack(**common), MarkNearest(**common),
-            ReturnToFormation(home, **common)]
+def standard_models(home: np.ndarray | Sequence[Sequence[float]], *,
+                    mark_within: float | None = None, **common: Any) -> list[MovementModel]:
+    """The five models with their defaults; ``home`` is the formation for the last one,
+    ``mark_within`` :class:`MarkNearest`'s ``within``; ``common`` are parameters given to
+    all five (e.g. ``chaser=0.1``)."""
+    return [Hold(**common), ChaseBall(**common), FallBack(**common),
+            MarkNearest(within=mark_within, **common), ReturnToFormation(home, **common)]

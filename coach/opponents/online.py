@@ -22,11 +22,12 @@ far is its mean over the paces; ``hold`` does not depend on it).  The models
 start each opponent from where its motion at the kick carries it
 (``SetPlay.velocity``, from ``see_global``) and let each defender go for the
 ball with probability ``chaser`` (default 0.1: teams send their player first
-to the ball).  Also reported, for comparison: each model at its
+to the ball), and ``mark_nearest`` marks only an attacker within
+``mark_within`` (30 m) of the defender.  Also reported, for comparison: each model at its
 maximum-likelihood pace (:func:`~coach.opponents.recognition.fit_pace`'s
 choice, ``_fitted``), at full pace (``_full_pace``), and pace summed out with
-the models as the first S3 run had them -- no momentum, no chaser
-(``_still``).  The first ``max_plays`` set plays count.
+the models as the first S3 run had them -- no momentum, no chaser, no marking
+zone (``_still``).  The first ``max_plays`` set plays count.
 
 Reported metrics (``agents.<coach>.<name>`` in a study): ``set_plays`` and
 ``set_play_times`` (the game time at each kick),
@@ -71,6 +72,9 @@ class RecognisingParams(BaseModel):
     max_plays: int = Field(10, ge=1, le=200, description="set plays that count")
     truth: str | None = Field(None, description="the opponents' true model (for the metrics only)")
     report_at: list[int] = Field([1, 3, 5, 10], description="k of the correct_at_k metrics")
+    mark_within: float | None = Field(30.0, gt=0.0,
+                                      description="mark_nearest: a defender marks only an "
+                                                  "attacker this near (m; None: any)")
     chaser: float = Field(0.1, ge=0.0, lt=1.0,
                           description="the chance a defender goes for the ball whatever its "
                                       "team's model (MovementModel's chaser)")
@@ -167,26 +171,30 @@ class RecognisingCoach(SensingCoach):
         rows = pos[modes == "play_on"] if (modes == "play_on").any() else pos
         return np.nan_to_num(np.nanmean(rows[:, team], axis=0))
 
-    def _paced(self, plays: list[SetPlay], chaser: float) -> tuple[list[str], np.ndarray]:
+    def _paced(self, plays: list[SetPlay], *, first_run: bool = False
+               ) -> tuple[list[str], np.ndarray]:
         """The models' names and ``ll[m, p]``: the summed log likelihood of ``plays`` under
-        model m at pace p (:data:`PACES`)."""
-        models = standard_models(self._home(), chaser=chaser)
+        model m at pace p (:data:`PACES`); ``first_run``: the models without chaser and
+        marking zone, as the first S3 run had them."""
+        home = self._home()
+        models = (standard_models(home) if first_run else
+                  standard_models(home, chaser=self.p.chaser, mark_within=self.p.mark_within))
         ll = np.array([[sum(m.with_pace(p).log_likelihood(play) for play in plays)
                         for p in PACES] for m in models])
         return [m.name for m in models], ll
 
     def _recognise(self) -> None:
-        names, ll = self._paced(self.plays, self.p.chaser)
+        names, ll = self._paced(self.plays)
         marginal = logsumexp(ll, axis=1) - np.log(len(PACES))  # the pace summed out
         post = np.exp(marginal - logsumexp(marginal))
         best = np.argmax(ll, axis=1)  # each model's maximum-likelihood pace (ties: full pace)
         self.recognised.append(names[int(np.argmax(marginal))])
         self.recognised_fitted.append(names[int(np.argmax(ll.max(axis=1)))])
         self.recognised_full.append(names[int(np.argmax(ll[:, 0]))])
-        # the same, pace summed out, with the models as they were before momentum and the
-        # chaser (opponents standing at the kick, nobody going for the ball): for comparison
+        # the same, pace summed out, with the models of the first run (opponents standing at
+        # the kick, nobody going for the ball, marking at any distance): for comparison
         still = [replace(play, velocity=None) for play in self.plays]
-        _, ll_still = self._paced(still, 0.0)
+        _, ll_still = self._paced(still, first_run=True)
         self.recognised_still.append(names[int(np.argmax(logsumexp(ll_still, axis=1)))])
         self.posterior = {n: round(float(v), 6) for n, v in zip(names, post, strict=True)}
         self.paces = {n: PACES[int(b)] for n, b in zip(names, best, strict=True)}

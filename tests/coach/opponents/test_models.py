@@ -87,6 +87,16 @@ def test_mark_nearest_takes_the_goal_side_of_the_nearest_attacker():
         assert np.linalg.norm(mean[i] - p.goal) < np.linalg.norm(a - p.goal)
 
 
+def test_mark_nearest_within_a_zone_holds_beyond_it():
+    p = play(delta=40)  # opponents 7.1 m and 4.5 m from their nearest attackers
+    zoned = MarkNearest(within=5.0).predict_mean(p)
+    assert zoned[0] == pytest.approx(p.opponents[0])  # nobody within 5 m: holds
+    assert zoned[1] == pytest.approx(MarkNearest().predict_mean(p)[1])  # marks as before
+    assert standard_models(np.zeros((2, 2)), mark_within=5.0)[3].within == 5.0
+    with pytest.raises(ValueError, match="within must be > 0 or None"):
+        MarkNearest(within=0.0)
+
+
 def test_return_to_formation_uses_the_roles_and_ball_attraction():
     home = np.array([[0.0, 0.0], [35.0, 2.0], [45.0, 12.0]])
     p = play(delta=40, roles=[1, 2])
