@@ -22,6 +22,11 @@ What it does:
   for ``--timeout`` s), sends ``(bye)`` and prints one JSON line: what it
   received, what it sent, what the coach said.
 
+``--compression N`` sends ``(compression N)`` after the init; from the
+server's ``(ok compression N)`` on (which comes plain) every datagram both ways
+is a zlib stream of its own (deflated at level N, sync-flushed; the text and
+its NUL), as the reference server's ``gzstreambuf`` and rcssclient do.
+
 ``--burn-ms MS`` burns that much CPU before an answer (a slow thinker), on
 every answer or with ``--burn-every N`` on every N-th; ``--tag`` adds
 ``(say "bT")`` (burned) or ``(say "aT")`` to the answer to the ``sense_body``
@@ -31,7 +36,7 @@ Usage::
 
     python3 examples/rcss_client.py --team NAME [--host 127.0.0.1] [--port 6000]
         [--goalie] [--version 19] [--cycles N] [--timeout S]
-        [--burn-ms MS [--burn-every N]] [--tag]
+        [--burn-ms MS [--burn-every N]] [--tag] [--compression N]
 """
 
 from __future__ import annotations
@@ -41,6 +46,7 @@ import json
 import socket
 import sys
 import time
+import zlib
 from collections import Counter
 
 BUFFER = 8192
@@ -185,11 +191,14 @@ class Player:
 
     def __init__(self, host: str, port: int, team: str, *, goalie: bool = False,
                  version: float = 19, burn_ms: float = 0.0, burn_every: int = 1,
-                 tag: bool = False) -> None:
+                 tag: bool = False, compression: int | None = None) -> None:
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.server = (host, port)
         self.team, self.goalie, self.version = team, goalie, version
         self.burn_ms, self.burn_every, self.tag = burn_ms, max(1, burn_every), tag
+        self.compression = compression  # the level to ask for, if any
+        self.level = -1  # the level the server acknowledged (-1: plain)
+        self.inflated = 0  # datagrams received deflated
         self.side = ""
         self.unum = 0
         self.play_mode = ""
@@ -211,8 +220,12 @@ class Player:
 
     # -- sending
     def send(self, text: str) -> None:
-        # as librcsc sends: the text and its terminating NUL
-        self.sock.sendto(text.encode("ascii") + b"\0", self.server)
+        # as librcsc sends: the text and its terminating NUL (deflated once acknowledged)
+        data = text.encode("ascii") + b"\0"
+        if self.level >= 0:
+            z = zlib.compressobj(self.level)
+            data = z.compress(data) + z.flush(zlib.Z_SYNC_FLUSH)
+        self.sock.sendto(data, self.server)
         self.sent[text[1:].split(" ", 1)[0].rstrip(")")] += 1
 
     def connect(self, timeout: float) -> None:
@@ -239,6 +252,19 @@ class Player:
                 break
         self.send("(clang (ver 7 8))")
         self.send("(change_view narrow)")
+        if self.compression is not None:
+            self.send(f"(compression {self.compression})")
+
+    def read(self, data: bytes) -> str | None:
+        """A datagram's text: inflated on its own while compressing, up to the NUL."""
+        if self.level >= 0:
+            try:
+                data = zlib.decompressobj().decompress(data)
+            except zlib.error as exc:
+                self.errors.append(f"does not inflate: {exc}")
+                return None
+            self.inflated += 1
+        return data.split(b"\0", 1)[0].decode("latin-1")
 
     # -- receiving
     def handle(self, text: str) -> None:
@@ -265,6 +291,8 @@ class Player:
                                                 + fields["kickable_margin"])
         elif head == "change_player_type" and len(msg) == 3 and msg[1] == self.unum:
             self.type_id = int(msg[2])
+        elif head == "ok" and len(msg) == 3 and msg[1] == "compression":
+            self.level = int(msg[2])  # what follows is deflated (or plain again if < 0)
         elif head in ("error", "warning"):
             self.errors.append(text)
 
@@ -335,7 +363,9 @@ class Player:
                 break
             if addr != self.server:
                 continue  # not from our port on the server
-            self.handle(data.split(b"\0", 1)[0].decode("latin-1"))
+            text = self.read(data)
+            if text is not None:
+                self.handle(text)
         self.send("(bye)")
 
     def summary(self) -> dict:
@@ -344,6 +374,7 @@ class Player:
             "synch": self.synch, "received": dict(self.received), "sent": dict(self.sent),
             "coach": self.coach[:20], "coach_heard": len(self.coach),
             "answers": self.answers, "burned": self.burned,
+            "compression": self.level, "inflated": self.inflated,
             "errors": self.errors[:20], "error_count": len(self.errors),
         }
 
@@ -365,9 +396,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tag", action="store_true",
                     help='add (say "bT") (burned) or (say "aT") to the answer to the '
                     "sense_body of time T")
+    ap.add_argument("--compression", type=int, metavar="N",
+                    help="ask for (compression N): deflate both ways from the server's ok")
     args = ap.parse_args(argv)
     player = Player(args.host, args.port, args.team, goalie=args.goalie, version=args.version,
-                    burn_ms=args.burn_ms, burn_every=args.burn_every, tag=args.tag)
+                    burn_ms=args.burn_ms, burn_every=args.burn_every, tag=args.tag,
+                    compression=args.compression)
     try:
         player.connect(args.timeout)
     except (ConnectionError, OSError) as exc:

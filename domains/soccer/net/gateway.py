@@ -35,6 +35,12 @@ stadium, referee, logs and digest apply as for in-process agents.
   in one cycle are dropped and counted (``Flood`` in the ``.rcl``, once per
   cycle).  Nothing received is ever executed: it is text for the command
   parser.  The gateway binds only the host it is given (loopback by default).
+* **Compression.**  A client's ``(compression N)`` is answered by the stadium
+  (the trainer's by the trainer); the gateway sees the ``(ok compression N)``
+  it sends, and from then on deflates every datagram to that client and inflates
+  every datagram from it, each on its own (:mod:`domains.soccer.net.udp`); a
+  datagram that does not inflate gets ``(error illegal_command_form)``
+  (``not_inflated`` in the counts, ``Refused`` in the ``.rcl``).
 * **Monitors.**  ``(dispinit version V)`` on the player port gets the
   parameters and then the monitor protocol's ``(show ...)`` after every step
   (``(dispstart)`` kicks off, ``(dispbye)`` leaves).
@@ -102,6 +108,8 @@ class Remote:
     gone: str | None = None
     received: int = 0  # datagrams in this cycle
     flooded: bool = False
+    #: the compression level its ``(ok compression N)`` set (``udp.PLAIN``: none)
+    level: int = udp.PLAIN
 
 
 @dataclass
@@ -111,6 +119,7 @@ class GatewayStats:
     datagrams_in: int = 0
     datagrams_out: int = 0
     oversized: int = 0
+    not_inflated: int = 0
     flooded: int = 0
     missed_cycles: int = 0
     lost: int = 0
@@ -316,9 +325,14 @@ class Gateway(InitPorts):
                              f"{type(exc).__name__}: {exc}")
 
     def _send(self, r: Remote, text: str) -> None:
+        """Send ``text`` to ``r`` at its compression level; an ``(ok compression N)`` goes at
+        the level before it, and sets the level of what follows, both ways."""
         try:
-            udp.send(r.sock, text)
+            udp.send(r.sock, text, level=r.level)
             self.stats.datagrams_out += 1
+            level = udp.compression_ack(text)
+            if level is not None:
+                r.level = level
         except ConnectionRefusedError:
             self._gone(r, "its port is closed (the client is gone)")
         except OSError as exc:
@@ -370,8 +384,23 @@ class Gateway(InitPorts):
         if r.gone:
             return
         r.received += 1
-        if r.received > self.max_datagrams:
-            if data.rstrip(b"\0") == b"(done)":  # costs nothing: the cycle still ends
+        flood = r.received > self.max_datagrams
+        try:
+            text = udp.decode(data, r.level)
+        except (udp.DatagramTooLong, udp.NotDeflated) as exc:
+            if flood:
+                text = ""
+            else:
+                if isinstance(exc, udp.NotDeflated):
+                    self.stats.not_inflated += 1
+                else:
+                    self.stats.oversized += 1
+                assert self.world is not None
+                self.world.remote_note(r.slot, "Refused", f"{exc}; answered {ILLEGAL_FORM}")
+                self._send(r, ILLEGAL_FORM)
+                return
+        if flood:
+            if text.strip() == "(done)":  # costs nothing: the cycle still ends
                 r.done = True
                 return
             self.stats.flooded += 1
@@ -380,14 +409,6 @@ class Gateway(InitPorts):
                 assert self.world is not None
                 self.world.remote_note(r.slot, "Flood", f"more than {self.max_datagrams} "
                                        "datagrams in one cycle; the rest of the cycle is dropped")
-            return
-        try:
-            text = udp.decode(data)
-        except udp.DatagramTooLong as exc:
-            self.stats.oversized += 1
-            assert self.world is not None
-            self.world.remote_note(r.slot, "Refused", f"{exc}; answered {ILLEGAL_FORM}")
-            self._send(r, ILLEGAL_FORM)
             return
         if text.strip() == "(done)":
             r.done = True

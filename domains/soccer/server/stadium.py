@@ -331,7 +331,8 @@ class Stadium(OnlineCoachDesk):
             self.vision.gaussian_see(i)
             self._reply(client, "(ok gaussian_see)")
         elif isinstance(c, cmd.Compression):
-            self._reply(client, f"(ok compression {c.level})")
+            if c.level <= 9:  # Player::compression: a level over 9 is ignored, unanswered
+                self._reply(client, f"(ok compression {c.level})")
         elif isinstance(c, cmd.Bye):
             self.disconnect_player(i)
         # (sense_body), (done), (long_kick) need nothing here: sense_body is sent every

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import threading
 import time
+import zlib
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -75,16 +76,25 @@ def rcl_lines(out: Path) -> list[str]:
 
 
 class RawPlayer:
-    """A player speaking the protocol by hand (stdlib sockets), for fault tests."""
+    """A client speaking the protocol by hand (stdlib sockets and zlib), for fault tests: a
+    player, or with ``init`` any client (the trainer's ``(init (version 19))``...).
 
-    def __init__(self, port: int, team: str = "remote", version: int = 19) -> None:
+    It compresses as the reference's rcssclient does, written here from the protocol with
+    zlib alone: from a received ``(ok compression N)`` on (N >= 0) every datagram it sends
+    is deflated at level N and sync-flushed, every one it receives is inflated on its own."""
+
+    def __init__(self, port: int, team: str = "remote", version: int = 19,
+                 init: str | None = None) -> None:
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.bind(("127.0.0.1", 0))
         self.sock.settimeout(5)
         self.port = port
-        self.init = f"(init {team} (version {version}))"
+        self.init = init or f"(init {team} (version {version}))"
         self.server: tuple[str, int] | None = None
         self.received: list[str] = []
+        self.level = -1  # compression acknowledged by the server (-1: plain)
+        #: (level it was read at, the datagram) for each datagram received
+        self.datagrams: list[tuple[int, bytes]] = []
 
     def connect(self) -> str:
         self.sock.sendto(udp.encode(self.init), ("127.0.0.1", self.port))
@@ -92,14 +102,25 @@ class RawPlayer:
         return udp.decode(data)
 
     def send(self, data: bytes | str) -> None:
+        """Send text (NUL-terminated, deflated while compressing) or raw bytes as they are."""
         assert self.server is not None
-        self.sock.sendto(data if isinstance(data, bytes) else udp.encode(data), self.server)
+        if isinstance(data, str):
+            data = data.encode("latin-1") + b"\0"
+            if self.level >= 0:
+                z = zlib.compressobj(self.level)
+                data = z.compress(data) + z.flush(zlib.Z_SYNC_FLUSH)
+        self.sock.sendto(data, self.server)
 
     def recv(self) -> str | None:
         try:
             data = self.sock.recv(65536)
         except (TimeoutError, OSError):
             return None
-        text = udp.decode(data)
+        self.datagrams.append((self.level, data))
+        if self.level >= 0:
+            data = zlib.decompressobj().decompress(data)
+        text = data.split(b"\0", 1)[0].decode("latin-1")
         self.received.append(text)
+        if text.startswith("(ok compression "):
+            self.level = int(text[len("(ok compression "):-1])
         return text
