@@ -5,7 +5,9 @@ that answers what arrives on the player (6000), trainer (6001) and online-coach
 (6002) ports, as ``Stadium::parsePlayerInit``, ``parseOnlineCoachInit``,
 ``parseCoachInit`` and ``parseMonitorInit`` do: each accepted client gets a
 socket of its own (a new port) and the server's init sequence from it; what
-is refused gets the server's ``(error ...)`` from the init port.  It uses the
+is refused gets the server's ``(error ...)`` from the init port.  The trainer
+(6001, only in coach mode) is a client of the gateway's own, not a slot: its
+commands are run once per step (see the gateway).  It uses the
 gateway's sockets, slots and world (``_free``, ``remotes``, ``_by_addr``,
 ``world``, ``_sel``, ``_attach``, ``_drop``, ``_reply``, ``_new_socket``).
 """
@@ -56,7 +58,7 @@ class InitPorts:
     remotes: dict[str, Any]
     _by_addr: dict[tuple[str, int], Any]
     monitors: list[Monitor]
-    _trainer: tuple[socket.socket, tuple[str, int]] | None
+    _trainer: Any
     _init_socks: list[socket.socket]
     _sel: selectors.BaseSelector
     _feed: Any
@@ -169,7 +171,7 @@ class InitPorts:
         if not (sp.coach or sp.coach_w_referee):
             self._reply(sock, addr, "(error connected_offline_coach_without_coach_mode)")
             return
-        if self._trainer is not None:
+        if self._trainer is not None and not self._trainer.gone:
             self._reply(sock, addr, "(error said_too_many_coaches)" if text.startswith("(init")
                         else "(error only_init_allowed_on_init_port)")
             return
@@ -178,34 +180,13 @@ class InitPorts:
         except CommandError as exc:
             self._reply(sock, addr, exc.reply)
             return
-        own = self._new_socket(addr)
-        self._trainer = (own, addr)
-        self._sel.register(own, selectors.EVENT_READ, self._on_trainer)
         from domains.soccer.protocol import init_msgs
 
         st = world.stadium
-        for msg in init_msgs.coach_init_sequence(None, init.version, st.params,
-                                                 st.player_params, st.types):
-            self._reply(own, addr, msg)
+        world.trainer.eye = False  # a new trainer starts with its eye off
+        self._attach("trainer", "trainer", 0, addr, init_msgs.coach_init_sequence(
+            None, init.version, st.params, st.player_params, st.types))
         self.log(f"trainer connected from {addr[0]}:{addr[1]}")
-
-    def _on_trainer(self, sock: socket.socket, data: bytes, addr: tuple[str, int]) -> None:
-        world = self.world
-        assert world is not None and world.trainer is not None and world.stadium is not None
-        try:
-            text = udp.decode(data)
-        except udp.DatagramTooLong:
-            self.stats.oversized += 1
-            self._reply(sock, addr, ILLEGAL_FORM)
-            return
-        if text.strip() == "(done)":
-            return
-        st = world.stadium
-        if st.rcl is not None:
-            st.rcl.trainer(st.state, text)
-        reply = world.trainer.execute(text)
-        if reply:
-            self._reply(sock, addr, reply)
 
     # ---- monitors -----------------------------------------------------------------------------
 

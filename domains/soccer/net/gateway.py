@@ -27,6 +27,10 @@ stadium, referee, logs and digest apply as for in-process agents.
   the run (``realtime = 1.0`` in the run config: steps 100 ms apart on the
   wall clock) and a cycle takes what arrived within 95 % of ``cycle_s``.  Commands that come later belong
   to the next cycle: they act a cycle late, as on the server.
+* **The trainer** (6001, coach mode only) is no slot: its commands wait for
+  the next step and run just before it, in order, after the players'.  With
+  its ``(eye on)`` it is sent ``see_global`` after every step and, in synch
+  mode, ``(think)``; the step waits for its ``(done)`` as for a player's.
 * **Faults.**  A client whose port is closed (killed: loopback answers
   "unreachable") is gone: the ``.rcl`` gets ``Lost TEAM_UNUM: REASON``, its
   body stays on the pitch, and it is no longer waited for.  Datagrams longer
@@ -94,7 +98,7 @@ class Remote:
     """One connected client: its socket, its slot and its current cycle."""
 
     slot: str
-    kind: str  # "player" | "coach"
+    kind: str  # "player" | "coach" | "trainer"
     sock: socket.socket
     addr: tuple[str, int]
     key: int  # the player's index, or the coach's side
@@ -163,7 +167,7 @@ class Gateway(InitPorts):
         self.remotes: dict[str, Remote] = {}
         self._by_addr: dict[tuple[str, int], Remote] = {}
         self.monitors: list[Monitor] = []
-        self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
+        self._trainer: Remote | None = None  # the trainer on 6001: not a slot
         self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
         self._closing = False  # the game is over
         try:
@@ -214,13 +218,7 @@ class Gateway(InitPorts):
         r = self.remotes.get(state.name)
         if r is not None and not r.gone:
             if self.mode == "synch":
-                deadline = r.sent_at + self.done_timeout_s
-                while not r.done and not r.gone:
-                    left = deadline - time.monotonic()
-                    if left <= 0:
-                        self._missed(r)
-                        break
-                    self._pump(left)
+                self._wait_done(r)
             else:
                 left = r.sent_at + self.cycle_s * REALTIME_WINDOW - time.monotonic()
                 if left > 0:
@@ -245,7 +243,7 @@ class Gateway(InitPorts):
         for m in self.monitors:
             m.sock.close()
         if self._trainer is not None:
-            self._trainer[0].close()
+            self._trainer.sock.close()
         for sock in self._init_socks:
             sock.close()
         self._sel.close()
@@ -266,14 +264,40 @@ class Gateway(InitPorts):
                      f"{self.connect_timeout_s:g} s: kicking off without them")
 
     def service(self, world: SoccerWorld) -> None:
-        """Once per step, before it: serve what waits on every socket."""
+        """Once per step, before it: serve what waits on every socket, then run the
+        trainer's commands of the cycle (in synch mode, with its eye on, once it sent
+        ``(done)`` or its time is up), in the order they came, after the players'."""
         self.world = world
         self._pump(0)
+        t = self._trainer
+        if t is None or world.trainer is None:
+            return
+        if self.mode == "synch" and not t.gone:
+            self._wait_done(t)
+        commands, t.inbox = t.inbox, []
+        st = world.stadium
+        for _, text in commands:
+            if st is not None and st.rcl is not None:
+                st.rcl.trainer(st.state, text)
+            reply = world.trainer.execute(text)
+            if reply and not t.gone:
+                self._send(t, reply)
 
     def after_step(self, world: SoccerWorld) -> None:
-        """After a step: the monitors' ``show``."""
+        """After a step: the monitors' ``show``; the trainer's ``see_global`` if its eye is
+        on (and ``(think)`` in synch mode: the next step waits for its ``(done)``)."""
         if self.monitors:
             self._send_show(world)
+        t = self._trainer
+        if t is None or t.gone or world.trainer is None:
+            return
+        t.received, t.flooded = 0, False
+        if world.trainer.eye:
+            self._send(t, world.trainer.see_global())
+            if self.mode == "synch":
+                self._send(t, "(think)")
+                t.done = not t.waited
+                t.sent_at = time.monotonic()
 
     def farewell(self, world: SoccerWorld, pending: dict[str, list[Any]]) -> None:
         """The game is over: send what the last step left for each remote client (a client
@@ -292,7 +316,9 @@ class Gateway(InitPorts):
     # ---- sockets ------------------------------------------------------------------------------
 
     def _cpu(self, r: Remote) -> int:
-        value = self.cpu_meter(r.slot) if self.cpu_meter is not None else None
+        if self.cpu_meter is None or r.kind == "trainer":
+            return 0
+        value = self.cpu_meter(r.slot)
         return int(value) if value is not None else 0
 
     def _pump_until(self, end: float) -> None:
@@ -356,10 +382,16 @@ class Gateway(InitPorts):
 
     def _attach(self, slot: str, kind: str, key: int, addr: tuple[str, int],
                 msgs: list[str]) -> None:
+        """Give a new client its socket and send it ``msgs``: into ``slot``, or as the
+        trainer (``kind`` "trainer": not a slot, not waited for until its eye is on)."""
         sock = self._new_socket(addr)
         r = Remote(slot, kind, sock, addr, key)
-        self.remotes[slot] = r
-        self._by_addr[addr] = r
+        if kind == "trainer":
+            r.done = True
+            self._trainer = r
+        else:
+            self.remotes[slot] = r
+            self._by_addr[addr] = r
         self._sel.register(sock, selectors.EVENT_READ, self._client_handler(r))
         for msg in msgs:
             self._send(r, msg)
@@ -416,11 +448,23 @@ class Gateway(InitPorts):
                 r.waited = True
                 r.missed = 0
             return
-        r.inbox.append((self._cpu(r) if self.cpu_meter else 0, text))
-        if text.strip() == "(bye)":  # the stadium takes the player off; nobody to wait for
+        r.inbox.append((self._cpu(r), text))
+        # the stadium takes the player off: nobody to wait for (a trainer's is an unknown command)
+        if text.strip() == "(bye)" and r.kind != "trainer":
             r.gone, r.done = "said (bye)", True
             self._sel.unregister(r.sock)
             self.log(f"{r.slot}: said (bye)")
+
+    def _wait_done(self, r: Remote) -> None:
+        """Synch mode: serve the sockets until ``r`` sent ``(done)`` (or is gone), at most
+        ``done_timeout_s`` after its ``(think)``; past that it missed the cycle."""
+        deadline = r.sent_at + self.done_timeout_s
+        while not r.done and not r.gone:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                self._missed(r)
+                return
+            self._pump(left)
 
     def _missed(self, r: Remote) -> None:
         """No ``(done)`` within the timeout: a missed cycle."""

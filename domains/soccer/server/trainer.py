@@ -7,6 +7,8 @@ commands in the server's trainer syntax (``"(move (ball) 0 0)"``,
 ``"(move (player l 1) -10 0 0 0 0)"``, ``"(change_mode play_on)"``), where
 a side ``l``/``r`` may stand for the team name.  It returns the server's
 reply text.  Positions are the server's field coordinates (not mirrored).
+``(eye on)`` sets :attr:`Trainer.eye`: the trainer is then sent ``see_global``
+every cycle (and in synch mode waited for), as ``doSendCoachMessages`` does.
 """
 
 from __future__ import annotations
@@ -25,6 +27,8 @@ class Trainer:
 
     def __init__(self, stadium) -> None:  # noqa: ANN001 - a Stadium (avoids an import cycle)
         self.stadium = stadium
+        #: ``(eye on)``: sent ``see_global`` every cycle
+        self.eye = False
 
     @property
     def state(self):  # noqa: ANN201
@@ -75,6 +79,10 @@ class Trainer:
     def check_ball(self) -> str:
         return self.stadium._ball_position_word()
 
+    def see_global(self) -> str:
+        """The trainer's ``(see_global T ...)`` now: the online coach's, seen from no side."""
+        return render.render(self.stadium.vision.see_global(self.state.time))
+
     def execute(self, text: str) -> str:
         """Run one trainer command in the server's syntax; return the server's reply."""
         try:
@@ -106,6 +114,18 @@ class Trainer:
                 return self.stadium._team_names_text()
             if isinstance(c, cmd.Look):
                 return render.render(self.stadium.vision.look(s.time))
+            if isinstance(c, cmd.Eye):
+                self.eye = c.on
+                return f"(ok eye {'on' if c.on else 'off'})"
+            if isinstance(c, cmd.Ear):
+                return f"(ok ear {'on' if c.on else 'off'})"
+            if isinstance(c, cmd.TrainerSay):
+                self.stadium.audio.trainer_say(c.message)
+                return "(ok say)"
+            if isinstance(c, cmd.Compression):
+                return f"(ok compression {c.level})"
+            if isinstance(c, cmd.Done):
+                return ""
         except ValueError:
             return "(error illegal_object_form)"
         return "(ok)"
