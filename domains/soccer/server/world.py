@@ -35,7 +35,7 @@ per step to serve connections, monitors and the trainer.
 **Sensations** are lists of messages: at tick 0 the ``init`` sequence, then
 after every step any command replies, what the player hears, ``sense_body``
 and, when its view is due, ``see``; the coach gets ``see_global`` each cycle
-once it has sent ``(eye on)``.  **Actions** are command strings in the
+once it has sent ``(eye on)``, and so does the trainer.  **Actions** are command strings in the
 server's syntax (``"(dash 100)"``), one command per action.
 """
 
@@ -217,7 +217,9 @@ class SoccerWorld(WorldModel):
         assert self.stadium is not None
         by_key = self.stadium.sensations()
         for name, key in self._clients.items():
-            if key[0] == "trainer":
+            if key[0] == "trainer":  # its replies are pending already; its eye, as the coach's
+                if self.trainer is not None and self.trainer.eye:
+                    self._pending.setdefault(name, []).append(self.trainer.see_global())
                 continue
             msgs = by_key.get(key)
             if msgs:

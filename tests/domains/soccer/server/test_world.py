@@ -171,3 +171,36 @@ def test_a_player_may_ask_for_its_unum_and_a_bad_one_is_a_config_error():
     assert [m["unum"] for m in inits] == [9, 1]
     with pytest.raises(ConfigError, match=r"agent 'a': params.unum must be 1..11, got 12"):
         play({"a": (Recorder(), "player", {"team": "A", "unum": 12})}, end_time=20)
+
+
+def test_an_in_process_trainer_with_its_eye_on_gets_see_global_every_cycle():
+    from mpades.agent import Agent
+    from mpades.engine import AgentEntry, Engine
+    from mpades.think import DeclaredClock
+
+    class EyeTrainer(Agent):
+        def __init__(self) -> None:
+            self.got: list[str] = []
+
+        def think(self, ctx, sensation) -> None:
+            first = not self.got
+            self.got.extend(sensation or ())
+            times = [m for m in self.got if m.startswith("(see_global ")]
+            if first:
+                ctx.act("(eye on)")
+                ctx.act("(move (ball) 3 4)")
+            elif len(times) == 3:
+                ctx.act("(eye off)")
+
+    trainer = EyeTrainer()
+    w = SoccerWorld(coach=True)
+    engine = Engine(w, [AgentEntry("trainer", trainer, DeclaredClock(0), "trainer", {})],
+                    end_time=8 * 10 + 5, seed=0)
+    engine.run()
+    engine.close()
+    sees = [m for m in trainer.got if m.startswith("(see_global ")]
+    assert "(ok eye on)" in trainer.got and "(ok eye off)" in trainer.got
+    assert len(sees) == 3  # the (eye off) sent at the third is realised before the next step
+    assert all(m.startswith("(see_global 0 ((g r) 52.5 0) ((g l) -52.5 0) ((b) 3 4 0 0)")
+               for m in sees)
+    assert trainer.got[-1] == "(ok eye off)"
