@@ -79,6 +79,21 @@ class Trainer:
     def check_ball(self) -> str:
         return self.stadium._ball_position_word()
 
+    def change_player_type(self, team: str, unum: int, type_id: int) -> str:
+        """``(change_player_type TEAM UNUM TYPE)`` as ``Coach::change_player_type``: the team
+        by its name, no limits on substitutions; returns the server's reply."""
+        names = self.state.team_names
+        side = LEFT if team == names[0] else RIGHT if team == names[1] else None
+        if side is None:
+            return "(warning no_team_found)"
+        if not 0 <= type_id < self.stadium.player_params.player_types:
+            return "(error out_of_range_player_type)"
+        i = player_index(side, unum) if 1 <= unum <= 11 else -1
+        if i not in self.stadium.players:
+            return "(warning no_such_player)"
+        self.stadium._substitute(i, type_id)
+        return f"(ok change_player_type {team} {unum} {type_id})"
+
     def see_global(self) -> str:
         """The trainer's ``(see_global T ...)`` now: the online coach's, seen from no side."""
         return render.render(self.stadium.vision.see_global(self.state.time))
@@ -122,6 +137,9 @@ class Trainer:
             if isinstance(c, cmd.TrainerSay):
                 self.stadium.audio.trainer_say(c.message)
                 return "(ok say)"
+            if isinstance(c, cmd.ChangePlayerType):
+                assert c.team is not None and c.type_id is not None
+                return self.change_player_type(c.team, c.unum, c.type_id)
             if isinstance(c, cmd.Compression):
                 return f"(ok compression {c.level})"
             if isinstance(c, cmd.Done):
