@@ -7,15 +7,18 @@ that answers what arrives on the player (6000), trainer (6001) and online-coach
 socket of its own (a new port) and the server's init sequence from it; what
 is refused gets the server's ``(error ...)`` from the init port.  The trainer
 (6001, only in coach mode) is a client of the gateway's own, not a slot: its
-commands are run once per step (see the gateway).  It uses the
-gateway's sockets, slots and world (``_free``, ``remotes``, ``_by_addr``,
-``world``, ``_sel``, ``_attach``, ``_drop``, ``_reply``, ``_new_socket``).
+commands run just before each step (:meth:`InitPorts._run_trainer`), its
+``see_global`` and ``(think)`` go out after it (:meth:`InitPorts._trainer_sees`).
+It uses the gateway's sockets, slots and world (``_free``, ``remotes``,
+``_by_addr``, ``world``, ``_sel``, ``_attach``, ``_drop``, ``_reply``,
+``_new_socket``, ``_send``, ``_wait_done``).
 """
 
 from __future__ import annotations
 
 import selectors
 import socket
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -68,6 +71,9 @@ class InitPorts:
     _drop: Callable[[Any], None]
     _reply: Callable[[socket.socket, tuple[str, int], str], None]
     _new_socket: Callable[[tuple[str, int]], socket.socket]
+    mode: str
+    _send: Callable[[Any, str], None]
+    _wait_done: Callable[[Any], None]
 
     # ---- the init ports -----------------------------------------------------------------------
 
@@ -187,6 +193,37 @@ class InitPorts:
         self._attach("trainer", "trainer", 0, addr, init_msgs.coach_init_sequence(
             None, init.version, st.params, st.player_params, st.types))
         self.log(f"trainer connected from {addr[0]}:{addr[1]}")
+
+    def _run_trainer(self, world: SoccerWorld) -> None:
+        """Before a step: the trainer's commands since the last one (in synch mode, with its
+        eye on, once it sent ``(done)`` or its time is up), in the order they came."""
+        t = self._trainer
+        if t is None or world.trainer is None:
+            return
+        if self.mode == "synch" and not t.gone:
+            self._wait_done(t)
+        commands, t.inbox = t.inbox, []
+        st = world.stadium
+        for _, text in commands:
+            if st is not None and st.rcl is not None:
+                st.rcl.trainer(st.state, text)
+            reply = world.trainer.execute(text)
+            if reply and not t.gone:
+                self._send(t, reply)
+
+    def _trainer_sees(self, world: SoccerWorld) -> None:
+        """After a step: ``see_global`` to the trainer if its eye is on, and ``(think)`` in
+        synch mode (the next step waits for its ``(done)``)."""
+        t = self._trainer
+        if t is None or t.gone or world.trainer is None:
+            return
+        t.received, t.flooded = 0, False
+        if world.trainer.eye:
+            self._send(t, world.trainer.see_global())
+            if self.mode == "synch":
+                self._send(t, "(think)")
+                t.done = not t.waited
+                t.sent_at = time.monotonic()
 
     # ---- monitors -----------------------------------------------------------------------------
 

@@ -265,39 +265,17 @@ class Gateway(InitPorts):
 
     def service(self, world: SoccerWorld) -> None:
         """Once per step, before it: serve what waits on every socket, then run the
-        trainer's commands of the cycle (in synch mode, with its eye on, once it sent
-        ``(done)`` or its time is up), in the order they came, after the players'."""
+        trainer's commands of the cycle (:meth:`InitPorts._run_trainer`)."""
         self.world = world
         self._pump(0)
-        t = self._trainer
-        if t is None or world.trainer is None:
-            return
-        if self.mode == "synch" and not t.gone:
-            self._wait_done(t)
-        commands, t.inbox = t.inbox, []
-        st = world.stadium
-        for _, text in commands:
-            if st is not None and st.rcl is not None:
-                st.rcl.trainer(st.state, text)
-            reply = world.trainer.execute(text)
-            if reply and not t.gone:
-                self._send(t, reply)
+        self._run_trainer(world)
 
     def after_step(self, world: SoccerWorld) -> None:
         """After a step: the monitors' ``show``; the trainer's ``see_global`` if its eye is
-        on (and ``(think)`` in synch mode: the next step waits for its ``(done)``)."""
+        on (:meth:`InitPorts._trainer_sees`)."""
         if self.monitors:
             self._send_show(world)
-        t = self._trainer
-        if t is None or t.gone or world.trainer is None:
-            return
-        t.received, t.flooded = 0, False
-        if world.trainer.eye:
-            self._send(t, world.trainer.see_global())
-            if self.mode == "synch":
-                self._send(t, "(think)")
-                t.done = not t.waited
-                t.sent_at = time.monotonic()
+        self._trainer_sees(world)
 
     def farewell(self, world: SoccerWorld, pending: dict[str, list[Any]]) -> None:
         """The game is over: send what the last step left for each remote client (a client
