@@ -109,10 +109,8 @@ def test_a_monitor_gets_the_parameters_and_a_show_after_every_step(tmp_path: Pat
 
 
 def test_a_remote_online_coach_on_its_port_is_heard_by_its_players(tmp_path: Path) -> None:
-    import socket
     import threading
 
-    from domains.soccer.net import udp
     from tests.domains.soccer.net.helpers import RawPlayer, wait_for
 
     seen: dict = {"coach": [], "heard": []}
@@ -133,21 +131,17 @@ def test_a_remote_online_coach_on_its_port_is_heard_by_its_players(tmp_path: Pat
 
         def coach() -> None:  # at set-up, once its team exists: before kick-off
             wait_for(lambda: len(gw.remotes) >= 1)
-            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            s.settimeout(5)
-            s.sendto(udp.encode("(init remote (version 19))"), ("127.0.0.1", gw.ports[2]))
-            data, server = s.recvfrom(65536)
-            seen["coach"].append(udp.decode(data))
-            s.sendto(udp.encode("(eye on)"), server)
-            s.sendto(udp.encode('(say (freeform "hello"))'), server)
-            try:
-                while True:
-                    text = udp.decode(s.recv(65536))
-                    seen["coach"].append(text)
-                    if text == "(think)":
-                        s.sendto(udp.encode("(done)"), server)
-            except (TimeoutError, OSError):
-                pass
+            c = RawPlayer(gw.ports[2], init="(init remote (version 19))")
+            seen["coach"].append(c.connect())
+            c.send("(eye on)")
+            c.send('(say (freeform "hello"))')
+            c.send("(compression 10)")  # a coach's level over 9: an error (Coach::compression)
+            c.send("(compression 3)")  # then deflated both ways
+            seen["raw_coach"] = c
+            while (text := c.recv()) is not None:
+                seen["coach"].append(text)
+                if text == "(think)":
+                    c.send("(done)")
 
         for f in (player, coach):
             threading.Thread(target=f, daemon=True).start()
@@ -160,6 +154,12 @@ def test_a_remote_online_coach_on_its_port_is_heard_by_its_players(tmp_path: Pat
     assert coach[0] == "(init r ok)"
     assert "(ok eye on)" in coach and "(ok say)" in coach
     assert any(t.startswith("(see_global ") for t in coach) and "(think)" in coach
+    assert "(error illegal_command_form)" in coach
+    raw = seen["raw_coach"]
+    at = coach.index("(ok compression 3)")
+    levels = [level for level, _ in raw.datagrams]
+    assert levels[at - 1] == -1 and set(levels[at:]) == {3}  # the ack plain, the rest deflated
+    assert any(t.startswith("(see_global ") for t in coach[at + 1:]) and "(think)" in coach[at:]
     assert any(t.endswith(' online_coach_right (freeform "hello"))') for t in seen["heard"])
     assert summary["metrics"]["coach_messages_r"] == 1
 
