@@ -365,6 +365,8 @@ class Gateway(InitPorts):
         sock = self._new_socket(addr)
         r = Remote(slot, kind, sock, addr, key)
         if kind == "trainer":
+            if self._trainer is not None:  # the one before is gone (unregistered then)
+                self._trainer.sock.close()
             r.done = True
             self._trainer = r
         else:

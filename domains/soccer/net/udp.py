@@ -82,9 +82,10 @@ def inflate(data: bytes) -> bytes:
 
 def compression_ack(text: str) -> int | None:
     """The level a ``(ok compression N)`` reply sets (the client's traffic is deflated
-    from the next datagram on; negative: plain again), or ``None`` for any other text."""
+    from the next datagram on; negative: plain again), or ``None`` for any other text
+    (the server never acknowledges a level over 9)."""
     m = _ACK.fullmatch(text)
-    return int(m.group(1)) if m else None
+    return int(m.group(1)) if m and int(m.group(1)) <= 9 else None
 
 
 def decode(data: bytes, level: int = PLAIN) -> str:

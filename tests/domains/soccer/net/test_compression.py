@@ -10,6 +10,9 @@ import threading
 import zlib
 from pathlib import Path
 
+import pytest
+
+from domains.soccer.net import udp
 from domains.soccer.net.gateway import Gateway
 from mpades.cli import main
 from tests.domains.soccer.net.helpers import (
@@ -27,6 +30,24 @@ CLIENT = ROOT / "examples" / "rcss_client.py"
 def _inflate_alone(data: bytes) -> bytes:
     """One datagram inflated by a fresh zlib stream: it must be complete on its own."""
     return zlib.decompressobj().decompress(data)
+
+
+def test_datagrams_deflate_and_inflate_one_by_one() -> None:
+    data = udp.deflate(udp.encode("(see_global 3 ((b) 1 2 0 0))"), 6)
+    assert _inflate_alone(data) == b"(see_global 3 ((b) 1 2 0 0))\0"
+    assert data.endswith(b"\x00\x00\xff\xff")  # Z_SYNC_FLUSH's empty stored block
+    z = zlib.compressobj(9)  # a client's: any zlib stream, sync-flushed or finished
+    assert udp.decode(z.compress(b"(dash 100)\0") + z.flush(), level=9) == "(dash 100)"
+    assert udp.decode(b"(dash 100)\0") == "(dash 100)"  # plain
+    with pytest.raises(udp.NotDeflated):
+        udp.decode(b"(dash 100)\0", level=1)
+    with pytest.raises(udp.NotDeflated):
+        udp.decode(data[:2], level=1)  # a header alone inflates to nothing
+    with pytest.raises(udp.DatagramTooLong):
+        udp.decode(zlib.compress(b" " * 100_000), level=1)  # more than the 8192-byte buffer
+    assert [udp.compression_ack(t) for t in ("(ok compression 6)", "(ok compression -1)",
+                                             "(ok compression 12)", "(ok eye on)")] == [
+        6, -1, None, None]
 
 
 def test_a_player_compresses_both_ways_from_the_ack_and_can_turn_it_off(tmp_path: Path) -> None:
