@@ -82,8 +82,10 @@ def test_a_player_compresses_both_ways_from_the_ack_and_can_turn_it_off(tmp_path
         threading.Thread(target=run, daemon=True).start()
         return [proc]
 
+    # done_timeout 5 s, not the helper's 30: if the server stops inflating, the raw player's
+    # (done) is never read and this fails in about 100 s instead of 10 minutes
     summary, _ = play_served(tmp_path, left="statues", half_time=2, clients=clients,
-                             world={"kick_off_wait": 3})
+                             world={"kick_off_wait": 3}, done_timeout_s=5.0)
     (raw,) = raw_box
     assert summary["metrics"]["cycles"] == 20 and seen.get("compressed_at")
     assert "(ok compression 12)" not in raw.received
