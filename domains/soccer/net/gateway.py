@@ -27,6 +27,10 @@ stadium, referee, logs and digest apply as for in-process agents.
   the run (``realtime = 1.0`` in the run config: steps 100 ms apart on the
   wall clock) and a cycle takes what arrived within 95 % of ``cycle_s``.  Commands that come later belong
   to the next cycle: they act a cycle late, as on the server.
+* **The trainer** (6001, coach mode only) is no slot: its commands wait for
+  the next step and run just before it, in order, after the players'.  With
+  its ``(eye on)`` it is sent ``see_global`` after every step and, in synch
+  mode, ``(think)``; the step waits for its ``(done)`` as for a player's.
 * **Faults.**  A client whose port is closed (killed: loopback answers
   "unreachable") is gone: the ``.rcl`` gets ``Lost TEAM_UNUM: REASON``, its
   body stays on the pitch, and it is no longer waited for.  Datagrams longer
@@ -35,6 +39,12 @@ stadium, referee, logs and digest apply as for in-process agents.
   in one cycle are dropped and counted (``Flood`` in the ``.rcl``, once per
   cycle).  Nothing received is ever executed: it is text for the command
   parser.  The gateway binds only the host it is given (loopback by default).
+* **Compression.**  A client's ``(compression N)`` is answered by the stadium
+  (the trainer's by the trainer); the gateway sees the ``(ok compression N)``
+  it sends, and from then on deflates every datagram to that client and inflates
+  every datagram from it, each on its own (:mod:`domains.soccer.net.udp`); a
+  datagram that does not inflate gets ``(error illegal_command_form)``
+  (``not_inflated`` in the counts, ``Refused`` in the ``.rcl``).
 * **Monitors.**  ``(dispinit version V)`` on the player port gets the
   parameters and then the monitor protocol's ``(show ...)`` after every step
   (``(dispstart)`` kicks off, ``(dispbye)`` leaves).
@@ -88,7 +98,7 @@ class Remote:
     """One connected client: its socket, its slot and its current cycle."""
 
     slot: str
-    kind: str  # "player" | "coach"
+    kind: str  # "player" | "coach" | "trainer"
     sock: socket.socket
     addr: tuple[str, int]
     key: int  # the player's index, or the coach's side
@@ -102,6 +112,8 @@ class Remote:
     gone: str | None = None
     received: int = 0  # datagrams in this cycle
     flooded: bool = False
+    #: the compression level its ``(ok compression N)`` set (``udp.PLAIN``: none)
+    level: int = udp.PLAIN
 
 
 @dataclass
@@ -111,6 +123,7 @@ class GatewayStats:
     datagrams_in: int = 0
     datagrams_out: int = 0
     oversized: int = 0
+    not_inflated: int = 0
     flooded: int = 0
     missed_cycles: int = 0
     lost: int = 0
@@ -154,7 +167,7 @@ class Gateway(InitPorts):
         self.remotes: dict[str, Remote] = {}
         self._by_addr: dict[tuple[str, int], Remote] = {}
         self.monitors: list[Monitor] = []
-        self._trainer: tuple[socket.socket, tuple[str, int]] | None = None
+        self._trainer: Remote | None = None  # the trainer on 6001: not a slot
         self._feed: Any = None  # the monitors' ShowFeed, made when the first one connects
         self._closing = False  # the game is over
         try:
@@ -205,13 +218,7 @@ class Gateway(InitPorts):
         r = self.remotes.get(state.name)
         if r is not None and not r.gone:
             if self.mode == "synch":
-                deadline = r.sent_at + self.done_timeout_s
-                while not r.done and not r.gone:
-                    left = deadline - time.monotonic()
-                    if left <= 0:
-                        self._missed(r)
-                        break
-                    self._pump(left)
+                self._wait_done(r)
             else:
                 left = r.sent_at + self.cycle_s * REALTIME_WINDOW - time.monotonic()
                 if left > 0:
@@ -236,7 +243,7 @@ class Gateway(InitPorts):
         for m in self.monitors:
             m.sock.close()
         if self._trainer is not None:
-            self._trainer[0].close()
+            self._trainer.sock.close()
         for sock in self._init_socks:
             sock.close()
         self._sel.close()
@@ -257,14 +264,18 @@ class Gateway(InitPorts):
                      f"{self.connect_timeout_s:g} s: kicking off without them")
 
     def service(self, world: SoccerWorld) -> None:
-        """Once per step, before it: serve what waits on every socket."""
+        """Once per step, before it: serve what waits on every socket, then run the
+        trainer's commands of the cycle (:meth:`InitPorts._run_trainer`)."""
         self.world = world
         self._pump(0)
+        self._run_trainer(world)
 
     def after_step(self, world: SoccerWorld) -> None:
-        """After a step: the monitors' ``show``."""
+        """After a step: the monitors' ``show``; the trainer's ``see_global`` if its eye is
+        on (:meth:`InitPorts._trainer_sees`)."""
         if self.monitors:
             self._send_show(world)
+        self._trainer_sees(world)
 
     def farewell(self, world: SoccerWorld, pending: dict[str, list[Any]]) -> None:
         """The game is over: send what the last step left for each remote client (a client
@@ -283,7 +294,9 @@ class Gateway(InitPorts):
     # ---- sockets ------------------------------------------------------------------------------
 
     def _cpu(self, r: Remote) -> int:
-        value = self.cpu_meter(r.slot) if self.cpu_meter is not None else None
+        if self.cpu_meter is None or r.kind == "trainer":
+            return 0
+        value = self.cpu_meter(r.slot)
         return int(value) if value is not None else 0
 
     def _pump_until(self, end: float) -> None:
@@ -316,9 +329,14 @@ class Gateway(InitPorts):
                              f"{type(exc).__name__}: {exc}")
 
     def _send(self, r: Remote, text: str) -> None:
+        """Send ``text`` to ``r`` at its compression level; an ``(ok compression N)`` goes at
+        the level before it, and sets the level of what follows, both ways."""
         try:
-            udp.send(r.sock, text)
+            udp.send(r.sock, text, level=r.level)
             self.stats.datagrams_out += 1
+            level = udp.compression_ack(text)
+            if level is not None:
+                r.level = level
         except ConnectionRefusedError:
             self._gone(r, "its port is closed (the client is gone)")
         except OSError as exc:
@@ -342,10 +360,18 @@ class Gateway(InitPorts):
 
     def _attach(self, slot: str, kind: str, key: int, addr: tuple[str, int],
                 msgs: list[str]) -> None:
+        """Give a new client its socket and send it ``msgs``: into ``slot``, or as the
+        trainer (``kind`` "trainer": not a slot, not waited for until its eye is on)."""
         sock = self._new_socket(addr)
         r = Remote(slot, kind, sock, addr, key)
-        self.remotes[slot] = r
-        self._by_addr[addr] = r
+        if kind == "trainer":
+            if self._trainer is not None:  # the one before is gone (unregistered then)
+                self._trainer.sock.close()
+            r.done = True
+            self._trainer = r
+        else:
+            self.remotes[slot] = r
+            self._by_addr[addr] = r
         self._sel.register(sock, selectors.EVENT_READ, self._client_handler(r))
         for msg in msgs:
             self._send(r, msg)
@@ -370,8 +396,23 @@ class Gateway(InitPorts):
         if r.gone:
             return
         r.received += 1
-        if r.received > self.max_datagrams:
-            if data.rstrip(b"\0") == b"(done)":  # costs nothing: the cycle still ends
+        flood = r.received > self.max_datagrams
+        try:
+            text = udp.decode(data, r.level)
+        except (udp.DatagramTooLong, udp.NotDeflated) as exc:
+            if flood:
+                text = ""
+            else:
+                if isinstance(exc, udp.NotDeflated):
+                    self.stats.not_inflated += 1
+                else:
+                    self.stats.oversized += 1
+                assert self.world is not None
+                self.world.remote_note(r.slot, "Refused", f"{exc}; answered {ILLEGAL_FORM}")
+                self._send(r, ILLEGAL_FORM)
+                return
+        if flood:
+            if text.strip() == "(done)":  # costs nothing: the cycle still ends
                 r.done = True
                 return
             self.stats.flooded += 1
@@ -381,25 +422,29 @@ class Gateway(InitPorts):
                 self.world.remote_note(r.slot, "Flood", f"more than {self.max_datagrams} "
                                        "datagrams in one cycle; the rest of the cycle is dropped")
             return
-        try:
-            text = udp.decode(data)
-        except udp.DatagramTooLong as exc:
-            self.stats.oversized += 1
-            assert self.world is not None
-            self.world.remote_note(r.slot, "Refused", f"{exc}; answered {ILLEGAL_FORM}")
-            self._send(r, ILLEGAL_FORM)
-            return
         if text.strip() == "(done)":
             r.done = True
             if not r.waited:
                 r.waited = True
                 r.missed = 0
             return
-        r.inbox.append((self._cpu(r) if self.cpu_meter else 0, text))
-        if text.strip() == "(bye)":  # the stadium takes the player off; nobody to wait for
+        r.inbox.append((self._cpu(r), text))
+        # the stadium takes the player off: nobody to wait for (a trainer's is an unknown command)
+        if text.strip() == "(bye)" and r.kind != "trainer":
             r.gone, r.done = "said (bye)", True
             self._sel.unregister(r.sock)
             self.log(f"{r.slot}: said (bye)")
+
+    def _wait_done(self, r: Remote) -> None:
+        """Synch mode: serve the sockets until ``r`` sent ``(done)`` (or is gone), at most
+        ``done_timeout_s`` after its ``(think)``; past that it missed the cycle."""
+        deadline = r.sent_at + self.done_timeout_s
+        while not r.done and not r.gone:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                self._missed(r)
+                return
+            self._pump(left)
 
     def _missed(self, r: Remote) -> None:
         """No ``(done)`` within the timeout: a missed cycle."""
