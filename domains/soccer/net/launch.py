@@ -34,10 +34,12 @@ and is charged no CPU time.  Several clients in one process (a team that
 runs its players as threads) share that process's CPU time: each is charged
 what the whole process used between its sensation and its ``(done)``.
 
-**Ending.**  :meth:`Launcher.close` (also on error and Ctrl-C, as a context
-manager) sends SIGTERM to every launched process group and to every
-descendant that left its group, waits ``grace_s``, then SIGKILLs what is
-left: no process outlives the run.
+**Ending.**  After a game that ended, the team's processes get
+:data:`TEAM_EXIT_WAIT_S` to quit by themselves (teams quit on ``time_over``,
+writing their own logs); then :meth:`Launcher.close` (at once on error and
+Ctrl-C, as a context manager) sends SIGTERM to every launched process group
+and to every descendant that left its group, waits ``grace_s``, then
+SIGKILLs what is left: no process outlives the run.
 """
 
 from __future__ import annotations
@@ -289,11 +291,16 @@ class Launcher:
 
     # ---- ending --------------------------------------------------------------------------------
 
-    def close(self) -> None:
-        """End every launched process and its descendants (SIGTERM, then SIGKILL after
-        ``grace_s``) and reap them."""
+    def close(self, exit_wait_s: float = 0.0) -> None:
+        """End every launched process and its descendants and reap them: wait up to
+        ``exit_wait_s`` for them to end by themselves (a team quits when it hears
+        ``time_over``), then SIGTERM, then SIGKILL after ``grace_s``."""
         if not self.launched:
             return
+        deadline = time.monotonic() + exit_wait_s
+        while time.monotonic() < deadline and any(
+                launched.proc.poll() is None for launched in self.launched):
+            time.sleep(0.01)
         tree = self._live_tree()
         self._signal(tree, signal.SIGTERM)
         deadline = time.monotonic() + self.grace_s
@@ -358,6 +365,10 @@ def launched_commands(left: str | None, right: str | None) -> dict[str, TeamComm
 TEAM_NAMES = {"l": "left", "r": "right"}
 
 
+#: how long a launched team may take to quit by itself once its game is over, s
+TEAM_EXIT_WAIT_S = 5.0
+
+
 def serve_launched(config: dict, out: Path, gateway: Any,
                    commands: dict[str, TeamCommand]) -> dict[str, Any]:
     """Play the served game of ``config`` through ``gateway`` with the sides in ``commands``
@@ -381,9 +392,12 @@ def serve_launched(config: dict, out: Path, gateway: Any,
         gateway.cpu_meter = launcher.cpu_meter(
             lambda slot: gateway.remotes[slot].addr if slot in gateway.remotes else None)
         gateway.abort_wait = launcher.failed
-        return serve(config, out, gateway)
-    finally:
+        summary = serve(config, out, gateway)
+    except BaseException:
         launcher.close()
+        raise
+    launcher.close(exit_wait_s=TEAM_EXIT_WAIT_S)  # the game is over: let the team quit first
+    return summary
 
 
 def cmd_match_launched(args: Any) -> int:
