@@ -11,6 +11,7 @@ import os
 import signal
 import sqlite3
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -57,9 +58,17 @@ def _rows(db: Path) -> dict[str, tuple]:
         conn.close()
 
 
+#: Starts the command with SIGINT at its default action, as a terminal's shell does: a test
+#: run started in the background (``make test &``) ignores SIGINT, and an ignored signal
+#: stays ignored across exec, so the sweep would never see the Ctrl-C this test sends.
+_AS_FROM_A_TERMINAL = ("import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+                       "os.execv(sys.argv[1], sys.argv[1:])")
+
+
 def _start(study: Path, db: Path) -> subprocess.Popen[str]:
     return subprocess.Popen(
-        [str(MPADES), "experiment", "run", str(study), "--db", str(db), "--workers", "2",
+        [sys.executable, "-c", _AS_FROM_A_TERMINAL,
+         str(MPADES), "experiment", "run", str(study), "--db", str(db), "--workers", "2",
          "--no-progress"],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         start_new_session=True)
