@@ -257,13 +257,19 @@ class FallBack(MovementModel):
 
 
 class MarkNearest(MovementModel):
-    """Every opponent shadows the attacker nearest to it at the start.
+    """Every opponent shadows the attacker nearest to it.
 
     It aims at the point ``distance`` metres from that attacker toward the
     defended goal, following the attacker's path cycle by cycle.  Several
     opponents may mark the same attacker.  Without attackers it holds, and so
     does an opponent whose nearest attacker is more than ``within`` metres away
     (``None``: no limit) -- a defender marks in its own zone.
+
+    Which attacker: without ``play.seen``, the one nearest at the start, marked
+    throughout.  With it (what each opponent could know, from its views), each
+    cycle the nearest to where the opponent then is among the attackers it knows
+    of, as a player re-deciding every cycle from its memory does; one that knows
+    of none within ``within`` stands.
     """
 
     name = "mark_nearest"
@@ -275,19 +281,48 @@ class MarkNearest(MovementModel):
             raise ValueError(f"mark_nearest: within must be > 0 or None, got {within}")
         self.distance, self.within = distance, within
 
+    def _goal_side(self, play: SetPlay, attackers: np.ndarray) -> np.ndarray:
+        """The points ``distance`` m from ``attackers`` (..., 2) toward the defended goal."""
+        toward = play.goal - attackers
+        norm = np.maximum(np.linalg.norm(toward, axis=-1, keepdims=True), 1e-12)
+        return attackers + toward / norm * np.minimum(self.distance, norm)
+
     def targets(self, play: SetPlay) -> np.ndarray:
         if play.attackers.shape[0] == 0:
             return _fixed(play, play.carried())
+        if play.seen is not None:
+            return self._pursuit_by_view(play)[1]
         d = np.linalg.norm(play.opponents[:, None, :] - play.attackers[None, :, :], axis=2)
         nearest = np.argmin(d, axis=1)
-        path = play.attacker_path[1:, nearest]  # (delta, n, 2)
-        toward = play.goal - path
-        norm = np.maximum(np.linalg.norm(toward, axis=2, keepdims=True), 1e-12)
-        targets = path + toward / norm * np.minimum(self.distance, norm)
+        targets = self._goal_side(play, play.attacker_path[1:, nearest])  # (delta, n, 2)
         if self.within is not None:
             far = d[np.arange(len(nearest)), nearest] > self.within
             targets[:, far] = play.carried()[far]
         return targets
+
+    def predict_mean(self, play: SetPlay) -> np.ndarray:
+        if play.seen is None or play.attackers.shape[0] == 0:
+            return super().predict_mean(play)
+        return self._pursuit_by_view(play)[0]
+
+    def _pursuit_by_view(self, play: SetPlay) -> tuple[np.ndarray, np.ndarray]:
+        """The pursuit re-deciding its target each cycle among the attackers each opponent
+        knows of: (n, 2) the end positions and (delta, n, 2) the targets used."""
+        assert play.seen is not None
+        pos, steps = play.carried().copy(), self.pace * play.steps()
+        limit = np.inf if self.within is None else self.within
+        rows = np.arange(play.n_opponents)
+        targets = np.empty((play.delta, play.n_opponents, 2))
+        for k in range(play.delta):
+            known = play.attacker_path[k]  # where the attackers are as the cycle is decided
+            d = np.linalg.norm(pos[:, None, :] - known[None, :, :], axis=2)
+            d[~play.seen[k]] = np.inf
+            nearest = np.argmin(d, axis=1)
+            gap = d[rows, nearest]
+            marking = np.isfinite(gap) & (gap <= limit)  # inf: knows of nobody
+            targets[k] = np.where(marking[:, None], self._goal_side(play, known[nearest]), pos)
+            pos = pursue(pos, targets[k:k + 1], steps[:, k:k + 1])
+        return pos, targets
 
 
 class ReturnToFormation(MovementModel):

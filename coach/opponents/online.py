@@ -23,11 +23,17 @@ start each opponent from where its motion at the kick carries it
 (``SetPlay.velocity``, from ``see_global``) and let each defender go for the
 ball with probability ``chaser`` (default 0.1: teams send their player first
 to the ball), and ``mark_nearest`` marks only an attacker within
-``mark_within`` (30 m) of the defender.  Also reported, for comparison: each model at its
+``mark_within`` (30 m) of the defender, and (``mark_seen``) only one the defender
+can know of: one that was in its view cone (``view_angle``, from the body and
+neck directions in ``see_global``) in the last ``view_memory`` cycles
+(:func:`~coach.opponents.setplay.view_seen`), re-deciding every cycle.  Also
+reported, for comparison: each model at its
 maximum-likelihood pace (:func:`~coach.opponents.recognition.fit_pace`'s
 choice, ``_fitted``), at full pace (``_full_pace``), and pace summed out with
 the models as the first S3 run had them -- no momentum, no chaser, no marking
-zone (``_still``).  The first ``max_plays`` set plays count.
+zone (``_still``); and pace summed out with every attacker known to every
+defender, as the third S3 run had it (``_blind``).  The first ``max_plays`` set
+plays count.
 
 Reported metrics (``agents.<coach>.<name>`` in a study): ``set_plays`` and
 ``set_play_times`` (the game time at each kick),
@@ -36,9 +42,9 @@ one), ``paces``; and with ``truth`` -- the model the opponents' code follows,
 read only for these metrics -- ``correct`` (1 if the MAP model after ``k``
 set plays is the truth, ``k = 1..max_plays``; 0 for a ``k`` not reached),
 ``posterior_true``, ``correct_at_K`` for each ``K`` of ``report_at``, and the
-same for the other three (``correct_fitted``, ``correct_fitted_at_K``,
+same for the other four (``correct_fitted``, ``correct_fitted_at_K``,
 ``correct_full_pace``, ``correct_full_pace_at_K``, ``correct_still``,
-``correct_still_at_K``).
+``correct_still_at_K``, ``correct_blind``, ``correct_blind_at_K``).
 """
 
 from __future__ import annotations
@@ -53,7 +59,14 @@ from scipy.special import logsumexp
 from coach.opponents.models import standard_models
 from coach.opponents.reach import PlayerDynamics
 from coach.opponents.recognition import PACES
-from coach.opponents.setplay import SET_PLAY_MODES, SetPlay, observed_set_play
+from coach.opponents.setplay import (
+    NORMAL_VIEW_ANGLE,
+    SET_PLAY_MODES,
+    VIEW_MEMORY,
+    SetPlay,
+    observed_set_play,
+    view_seen,
+)
 from domains.soccer.params import ServerParams, split_params
 from domains.soccer.teams.coach_sensing import SensingCoach
 from mpades.agent import ThinkContext
@@ -75,6 +88,12 @@ class RecognisingParams(BaseModel):
     mark_within: float | None = Field(30.0, gt=0.0,
                                       description="mark_nearest: a defender marks only an "
                                                   "attacker this near (m; None: any)")
+    mark_seen: bool = Field(True, description="mark_nearest: a defender marks only an attacker "
+                                              "it can know of (its views)")
+    view_angle: float = Field(NORMAL_VIEW_ANGLE, gt=0.0, le=360.0,
+                              description="the defenders' view width assumed (degrees)")
+    view_memory: int = Field(VIEW_MEMORY, ge=1, le=200,
+                             description="cycles a defender remembers an attacker it saw")
     chaser: float = Field(0.1, ge=0.0, lt=1.0,
                           description="the chance a defender goes for the ball whatever its "
                                       "team's model (MovementModel's chaser)")
@@ -93,6 +112,7 @@ class RecognisingCoach(SensingCoach):
         self.params = ServerParams()
         self.pos: list[np.ndarray] = []
         self.vel: list[np.ndarray] = []
+        self.face: list[np.ndarray] = []  # body + neck, degrees
         self.ball: list[np.ndarray] = []
         self.modes: list[str] = []
         self.times: list[int] = []
@@ -103,6 +123,7 @@ class RecognisingCoach(SensingCoach):
         self.recognised_fitted: list[str] = []
         self.recognised_full: list[str] = []
         self.recognised_still: list[str] = []
+        self.recognised_blind: list[str] = []
         self.posterior_true: list[float] = []
         self.posterior: dict[str, float] = {}
         self.paces: dict[str, float] = {}
@@ -115,6 +136,7 @@ class RecognisingCoach(SensingCoach):
     def _see(self, msg: dict[str, Any]) -> None:
         pos = np.full((22, 2), np.nan)
         vel = np.zeros((22, 2))
+        face = np.full(22, np.nan)
         ball = np.zeros(2)
         ours = 0 if self.side == "l" else 11
         for obj in msg["objects"]:
@@ -125,10 +147,12 @@ class RecognisingCoach(SensingCoach):
                 k = obj["unum"] - 1 + (ours if mine else 11 - ours)
                 pos[k] = obj["x"], obj["y"]
                 vel[k] = obj["vx"], obj["vy"]
+                face[k] = obj["body"] + obj["neck"]
                 if not mine and obj.get("goalie"):
                     self.goalie = obj["unum"] - 1
         self.pos.append(pos)
         self.vel.append(vel)
+        self.face.append(face)
         self.ball.append(ball)
         self.modes.append(self.play_mode)
         self.times.append(int(msg["time"]))
@@ -158,9 +182,17 @@ class RecognisingCoach(SensingCoach):
         if np.isnan(seen).any() or np.isnan(pos[0]).any():
             return  # someone was not on the pitch
         dyn = (PlayerDynamics.from_params(self.params),) * len(defenders)
-        self.plays.append(observed_set_play(pos, ball, 0, self.p.delta, self.defending, dyn,
-                                            defenders, {"mode": self.modes[k], "time": self.times[k]},
-                                            vel=np.array(self.vel[k:k + 1])))
+        play = observed_set_play(pos, ball, 0, self.p.delta, self.defending, dyn, defenders,
+                                 {"mode": self.modes[k], "time": self.times[k]},
+                                 vel=np.array(self.vel[k:k + 1]))
+        if self.p.mark_seen:
+            first = max(0, k - self.p.view_memory + 1)
+            rows = slice(first, k + self.p.delta + 1)
+            play = replace(play, seen=view_seen(
+                np.array(self.pos[rows]), np.array(self.face[rows]), k - first, self.p.delta,
+                self.defending, defenders, memory=self.p.view_memory,
+                view_angle=self.p.view_angle))
+        self.plays.append(play)
         self._recognise()
 
     # ---- recognition ----------------------------------------------------------------------------
@@ -193,9 +225,13 @@ class RecognisingCoach(SensingCoach):
         self.recognised_full.append(names[int(np.argmax(ll[:, 0]))])
         # the same, pace summed out, with the models of the first run (opponents standing at
         # the kick, nobody going for the ball, marking at any distance): for comparison
-        still = [replace(play, velocity=None) for play in self.plays]
+        still = [replace(play, velocity=None, seen=None) for play in self.plays]
         _, ll_still = self._paced(still, first_run=True)
         self.recognised_still.append(names[int(np.argmax(logsumexp(ll_still, axis=1)))])
+        # and with every attacker known to every defender (the third run's models)
+        blind = [replace(play, seen=None) for play in self.plays]
+        _, ll_blind = self._paced(blind)
+        self.recognised_blind.append(names[int(np.argmax(logsumexp(ll_blind, axis=1)))])
         self.posterior = {n: round(float(v), 6) for n, v in zip(names, post, strict=True)}
         self.paces = {n: PACES[int(b)] for n, b in zip(names, best, strict=True)}
         if self.p.truth is not None:
@@ -221,7 +257,8 @@ class RecognisingCoach(SensingCoach):
         ctx.metric("posterior_true", self.posterior_true)
         for suffix, recognised in (("", self.recognised), ("_fitted", self.recognised_fitted),
                                    ("_full_pace", self.recognised_full),
-                                   ("_still", self.recognised_still)):
+                                   ("_still", self.recognised_still),
+                                   ("_blind", self.recognised_blind)):
             correct = self._correct(recognised)
             ctx.metric(f"correct{suffix}", correct)
             for k in self.p.report_at:

@@ -61,7 +61,10 @@ class SetPlay:
     server's default player); ``observed`` (n, 2) is where the opponents
     were after ``delta`` cycles, or ``None`` for a situation to predict;
     ``velocity`` (n, 2) is each opponent's velocity at the start, as the
-    server reports it (default: standing still).
+    server reports it (default: standing still); ``seen`` (delta, n, m) says
+    whether opponent ``i`` could know of attacker ``a`` during cycle ``k + 1``
+    (:func:`view_seen`: in its view cone lately; default None: every attacker
+    known to every opponent).
     """
 
     opponents: np.ndarray
@@ -74,6 +77,7 @@ class SetPlay:
     roles: np.ndarray | None = None
     meta: dict[str, Any] = field(default_factory=dict)
     velocity: np.ndarray | None = None
+    seen: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         opp = _points(self.opponents, "opponents")
@@ -102,12 +106,16 @@ class SetPlay:
             dyn = tuple(dyn) * n
         if len(dyn) != n:
             raise SetPlayError(f"set play: {len(dyn)} dynamics for {n} opponents")
+        seen = None if self.seen is None else np.asarray(self.seen)
+        if seen is not None and (seen.shape != (delta, n, att.shape[0]) or seen.dtype != bool):
+            raise SetPlayError(f"set play: seen must be a bool array of shape "
+                               f"{(delta, n, att.shape[0])}, got {seen.dtype} {seen.shape}")
         roles = np.arange(n) if self.roles is None else np.asarray(self.roles)
         if roles.shape != (n,) or not np.issubdtype(roles.dtype, np.integer) or (roles < 0).any():
             raise SetPlayError(f"set play: roles must be {n} non-negative ints, got {self.roles!r}")
         for name, value in (("opponents", opp), ("roles", roles), ("attackers", att), ("ball", ball),
                             ("goal", goal), ("observed", observed), ("attacker_path", path),
-                            ("dynamics", tuple(dyn)), ("velocity", velocity)):
+                            ("dynamics", tuple(dyn)), ("velocity", velocity), ("seen", seen)):
             object.__setattr__(self, name, value)
 
     @property
@@ -153,11 +161,52 @@ def defended_goal(defending: str) -> np.ndarray:
     return np.array([-GOAL_X if defending == "l" else GOAL_X, 0.0])
 
 
+#: The view of a player in synch mode at ``normal`` width (degrees; rcssserver's ``synch_see``).
+NORMAL_VIEW_ANGLE = 120.0
+#: How long a base player keeps a player it saw for its marking (cycles; ``WorldModel.opponents``).
+VIEW_MEMORY = 20
+
+
+def view_seen(pos: np.ndarray, face: np.ndarray, start: int, delta: int, defending: str,
+              defenders: Sequence[int] | None = None, *, memory: int = VIEW_MEMORY,
+              view_angle: float = NORMAL_VIEW_ANGLE) -> np.ndarray:
+    """(delta, n, m) whether each defender can know of each attacker during each cycle of the
+    set play taken at row ``start``: the attacker was inside the defender's view cone
+    (``|direction - face| < view_angle / 2``) at some row of the ``memory`` rows up to row
+    ``start + k`` (for cycle ``k + 1``).
+
+    ``pos`` (T, 22, 2) and ``face`` (T, 22) are the rows' positions and face directions
+    (body + neck, degrees, global) of the left side's players then the right side's; a
+    missing player (NaN) sees nothing and is never seen.  In the view cone the server
+    always names a player's team (rcssserver 19's ``team_far_length`` covers the pitch);
+    a player within ``visible_distance`` outside it shows no team and is not counted.
+    """
+    if memory < 1 or not 0 < view_angle <= 360:
+        raise ValueError(f"view_seen: memory >= 1 and 0 < view_angle <= 360 are required, "
+                         f"got {memory}, {view_angle}")
+    team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
+    keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
+    first, last = max(0, start - memory + 1), start + delta - 1
+    me = pos[first:last + 1, team][:, keep]                      # (R, n, 2)
+    them = pos[first:last + 1, other]                            # (R, m, 2)
+    gap = them[:, None, :, :] - me[:, :, None, :]                # (R, n, m, 2)
+    direction = np.degrees(np.arctan2(gap[..., 1], gap[..., 0]))
+    rel = (direction - face[first:last + 1, team][:, keep][:, :, None] + 180.0) % 360.0 - 180.0
+    with np.errstate(invalid="ignore"):
+        in_cone = np.abs(rel) < view_angle / 2                   # NaN compares False
+    seen = np.empty((delta, *in_cone.shape[1:]), dtype=bool)
+    for k in range(delta):
+        hi = start + k - first
+        seen[k] = in_cone[max(0, hi - memory + 1):hi + 1].any(axis=0)
+    return seen
+
+
 def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int, defending: str,
                       dynamics: Sequence[PlayerDynamics] = (),
                       defenders: Sequence[int] | None = None,
                       meta: dict[str, Any] | None = None,
-                      vel: np.ndarray | None = None) -> SetPlay:
+                      vel: np.ndarray | None = None,
+                      face: np.ndarray | None = None) -> SetPlay:
     """The set play taken at row ``start`` of a game's rows, observed ``delta`` rows later.
 
     ``pos`` (T, 22, 2) are the players' positions per row (left side's unums
@@ -166,7 +215,10 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
     side's players kept (0-based unum - 1; default all eleven), which are also
     their ``roles``; ``dynamics`` one per defender kept (default: the
     server's default player); ``vel`` (T, 22, 2) the players' velocities per
-    row, of which row ``start`` gives the defenders' (default: standing).
+    row, of which row ``start`` gives the defenders' (default: standing); ``face`` (T, 22)
+    the players' face directions per row (body + neck, degrees), from which the defenders'
+    views give the set play's ``seen`` (:func:`view_seen` with its defaults; default None:
+    every attacker known).
     """
     team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
     keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
@@ -176,7 +228,8 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
         ball=ball[start:end + 1], goal=defended_goal(defending),
         observed=pos[end, team][keep], attacker_path=pos[start:end + 1, other],
         dynamics=tuple(dynamics), roles=keep, meta=dict(meta or {}),
-        velocity=None if vel is None else vel[start, team][keep])
+        velocity=None if vel is None else vel[start, team][keep],
+        seen=None if face is None else view_seen(pos, face, start, delta, defending, keep))
 
 
 def set_plays_from_log(log: RcgLog, defending: str, delta: int,
@@ -189,7 +242,8 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
     shows later if the game is still in ``play_on`` all that while (a set
     play cut short by a new stoppage is skipped).  The goal defended is
     :func:`defended_goal`'s.  Each opponent's dynamics are its logged player
-    type's.
+    type's, and what each could know of the attackers is what its logged views showed
+    (:func:`view_seen`).
     """
     if defending not in ("l", "r"):
         raise ValueError(f"defending side must be 'l' or 'r', got {defending!r}")
@@ -204,6 +258,7 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
     types = {t.id: t for t in log.player_types}
     params = ServerParams(**split_params(log.server_params)[0]) if log.server_params else None
     dsl = _side_indices(defending)
+    face = a["body"] + a["neck"]
     plays = []
     for k in range(len(mode) - 1):
         if mode[k] not in wanted or mode[k + 1] != "play_on":
@@ -215,5 +270,5 @@ def set_plays_from_log(log: RcgLog, defending: str, delta: int,
                     for tid in a["type_id"][k, dsl])
         plays.append(observed_set_play(a["pos"], a["ball"][:, 0:2], k, delta, defending, dyn,
                                        meta={"mode": str(mode[k]), "time": int(a["time"][k])},
-                                       vel=a["vel"]))
+                                       vel=a["vel"], face=face))
     return plays

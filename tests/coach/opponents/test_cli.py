@@ -24,9 +24,11 @@ def test_recognise_json_for_the_statues(chasers_vs_statues_path, capsys):
     assert out["set_plays"] == 1 and out["updates"][0]["mode"] == "kick_off_l"
     # statues stand in their formation: hold and return_to_formation explain them (almost)
     # equally -- the formation is their mean position, a centimetre off where collisions pushed
+    # -- and so does mark_nearest: they face away from the attackers (their logged views), so
+    # know of nobody to mark
     post = out["posterior"]
-    assert post["hold"] == pytest.approx(0.5, abs=0.01)
-    assert post["return_to_formation"] == pytest.approx(0.5, abs=0.01)
+    for model in ("hold", "return_to_formation", "mark_nearest"):
+        assert post[model] == pytest.approx(1 / 3, abs=0.01)
     assert out["recognised"] == "hold" and sum(post.values()) == pytest.approx(1.0)
 
 

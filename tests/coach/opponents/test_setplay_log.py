@@ -1,5 +1,7 @@
 """Set plays read from a real game log, and the models recognised on them."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -33,8 +35,15 @@ def test_set_plays_start_when_play_resumes_and_are_observed_delta_later(chasers_
 
 
 def test_statues_hold_in_the_chasers_kick_off(chasers_vs_statues):
-    post = recognise([Hold(), ChaseBall(), FallBack(), MarkNearest()],
-                     set_plays_from_log(chasers_vs_statues, "r", 10))
+    plays = set_plays_from_log(chasers_vs_statues, "r", 10)
+    models = [Hold(), ChaseBall(), FallBack(), MarkNearest()]
+    # the statues face away from the attackers (their logged views): mark_nearest knows of
+    # nobody to mark and stands too, tied with hold, the library's first
+    assert not plays[0].seen.any()
+    post = recognise(models, plays)
+    assert post.recognised == "hold" and post.tied == ("hold", "mark_nearest")
+    # with every attacker known, marking moves them: hold alone
+    post = recognise(models, [replace(p, seen=None) for p in plays])
     assert post.recognised == "hold" and post.decided
     assert post.posterior["hold"] > 0.999
 
