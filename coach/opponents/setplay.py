@@ -168,7 +168,8 @@ VIEW_MEMORY = 20
 
 
 def view_seen(pos: np.ndarray, face: np.ndarray, start: int, delta: int, defending: str,
-              defenders: Sequence[int] | None = None, *, memory: int = VIEW_MEMORY,
+              defenders: Sequence[int] | None = None, attackers: Sequence[int] | None = None,
+              *, memory: int = VIEW_MEMORY,
               view_angle: float = NORMAL_VIEW_ANGLE) -> np.ndarray:
     """(delta, n, m) whether each defender can know of each attacker during each cycle of the
     set play taken at row ``start``: the attacker was inside the defender's view cone
@@ -176,8 +177,9 @@ def view_seen(pos: np.ndarray, face: np.ndarray, start: int, delta: int, defendi
     ``start + k`` (for cycle ``k + 1``).
 
     ``pos`` (T, 22, 2) and ``face`` (T, 22) are the rows' positions and face directions
-    (body + neck, degrees, global) of the left side's players then the right side's; a
-    missing player (NaN) sees nothing and is never seen.  In the view cone the server
+    (body + neck, degrees, global) of the left side's players then the right side's;
+    ``defenders`` and ``attackers`` are the players kept of each side (0-based unum - 1;
+    default all eleven).  A missing player (NaN) sees nothing and is never seen.  In the view cone the server
     always names a player's team (rcssserver 19's ``team_far_length`` covers the pitch);
     a player within ``visible_distance`` outside it shows no team and is not counted.
     """
@@ -186,9 +188,10 @@ def view_seen(pos: np.ndarray, face: np.ndarray, start: int, delta: int, defendi
                          f"got {memory}, {view_angle}")
     team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
     keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
+    kept = np.arange(11) if attackers is None else np.asarray(attackers, dtype=int)
     first, last = max(0, start - memory + 1), start + delta - 1
     me = pos[first:last + 1, team][:, keep]                      # (R, n, 2)
-    them = pos[first:last + 1, other]                            # (R, m, 2)
+    them = pos[first:last + 1, other][:, kept]                   # (R, m, 2)
     gap = them[:, None, :, :] - me[:, :, None, :]                # (R, n, m, 2)
     direction = np.degrees(np.arctan2(gap[..., 1], gap[..., 0]))
     rel = (direction - face[first:last + 1, team][:, keep][:, :, None] + 180.0) % 360.0 - 180.0
@@ -206,7 +209,8 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
                       defenders: Sequence[int] | None = None,
                       meta: dict[str, Any] | None = None,
                       vel: np.ndarray | None = None,
-                      face: np.ndarray | None = None) -> SetPlay:
+                      face: np.ndarray | None = None,
+                      attackers: Sequence[int] | None = None) -> SetPlay:
     """The set play taken at row ``start`` of a game's rows, observed ``delta`` rows later.
 
     ``pos`` (T, 22, 2) are the players' positions per row (left side's unums
@@ -218,18 +222,20 @@ def observed_set_play(pos: np.ndarray, ball: np.ndarray, start: int, delta: int,
     row, of which row ``start`` gives the defenders' (default: standing); ``face`` (T, 22)
     the players' face directions per row (body + neck, degrees), from which the defenders'
     views give the set play's ``seen`` (:func:`view_seen` with its defaults; default None:
-    every attacker known).
+    every attacker known); ``attackers`` the attacking side's players kept (default all
+    eleven).
     """
     team, other = _side_indices(defending), _side_indices("r" if defending == "l" else "l")
     keep = np.arange(11) if defenders is None else np.asarray(defenders, dtype=int)
+    kept = np.arange(11) if attackers is None else np.asarray(attackers, dtype=int)
     end = start + delta
     return SetPlay(
-        opponents=pos[start, team][keep], attackers=pos[start, other],
+        opponents=pos[start, team][keep], attackers=pos[start, other][kept],
         ball=ball[start:end + 1], goal=defended_goal(defending),
-        observed=pos[end, team][keep], attacker_path=pos[start:end + 1, other],
+        observed=pos[end, team][keep], attacker_path=pos[start:end + 1, other][:, kept],
         dynamics=tuple(dynamics), roles=keep, meta=dict(meta or {}),
         velocity=None if vel is None else vel[start, team][keep],
-        seen=None if face is None else view_seen(pos, face, start, delta, defending, keep))
+        seen=None if face is None else view_seen(pos, face, start, delta, defending, keep, kept))
 
 
 def set_plays_from_log(log: RcgLog, defending: str, delta: int,

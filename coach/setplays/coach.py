@@ -15,11 +15,14 @@ coach channel takes them all and delivers one a cycle, at once).
 
 Its opponent model, by ``model``: ``default`` (the fixed ``default`` model,
 hold), ``oracle`` (``truth``, the model the opponents were built to follow),
-or ``recognise``: the naive-Bayes MAP model (:class:`coach.opponents.ModelPosterior`)
-over hold, chase the ball, fall back and mark, updated after each of our set
-plays from where the opponents were ``observe_delta`` cycles after the kick
-(a set play cut short by a stoppage is not used).  Before any observation it
-is the library's first model, hold, as the default is.
+or ``recognise``: the MAP model of a
+:class:`~coach.opponents.watch.SetPlayRecogniser` -- the online recognition
+of study S3, each model's pace summed out, momentum, a ball-chaser, marking
+within 30 m of what each defender has seen -- over hold, chase the ball, fall
+back and mark, updated after each of our set plays from where the opponents
+were ``observe_delta`` cycles after the kick (a set play cut short by a
+stoppage is not used).  Before any observation it is the first model, hold,
+as the default is.
 
 Its metric ``setplays`` lists each set play (the model planned with, the
 plan's prediction and waypoints, the chunks said), ``posterior`` the final
@@ -35,8 +38,8 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from coach.mastn import PlanError
-from coach.opponents import ChaseBall, FallBack, Hold, MarkNearest, ModelPosterior, SetPlay
-from coach.opponents.setplay import GOAL_X
+from coach.opponents import ChaseBall, FallBack, Hold, MarkNearest
+from coach.opponents.watch import RecognitionSettings, SetPlayRecogniser
 from coach.setplays.plan import encode
 from coach.setplays.planner import PlannerConfig, SetPlayPlanner, situation_from_positions
 from domains.soccer.params import ServerParams
@@ -80,7 +83,9 @@ class SetPlayCoach(SensingCoach):
                 raise ValueError(f"unknown model {name!r} (models: {', '.join(MODELS)})")
         if self.p.model == "oracle" and self.p.truth is None:
             raise ValueError("model = 'oracle' needs truth, the opponents' model")
-        self.posterior = ModelPosterior(list(MODELS.values()))
+        self.recogniser = SetPlayRecogniser(
+            RecognitionSettings(delta=self.p.observe_delta, max_plays=200, models=list(MODELS)),
+            self.p.team)
         self.server = ServerParams()
         self.side = "l"  # until (init SIDE ok)
         self.eye_sent = False
@@ -89,7 +94,6 @@ class SetPlayCoach(SensingCoach):
         self.pending = False  #: a set play of ours began: plan at the next view
         self.queue: list[str] = []
         self.plays: list[dict[str, Any]] = []
-        self.watch: dict[str, Any] | None = None  #: the set play being observed
         self._changed = False
 
     # ---- what it senses -------------------------------------------------------------------
@@ -99,7 +103,11 @@ class SetPlayCoach(SensingCoach):
             if msg.get("type") == "see_global":
                 self.time = int(msg["time"])
                 self.view = self._frame(msg)
-                self._observe()
+                self.recogniser.side = self.side
+                if self.recogniser.see(msg, self.play_mode):
+                    if self.plays:
+                        self.plays[-1]["recognised_after"] = self.recogniser.current
+                    self._changed = True
         if not self.eye_sent:
             ctx.act("(eye on)")
             self.eye_sent = True
@@ -110,32 +118,26 @@ class SetPlayCoach(SensingCoach):
             ctx.act(f'(say (freeform "{self.queue.pop(0)}"))')
         if self._changed:
             ctx.metric("setplays", self.plays)
-            ctx.metric("posterior", {k: round(v, 4) for k, v in self.posterior.posterior.items()})
-            ctx.metric("recognised", self.posterior.recognised)
+            ctx.metric("posterior", {k: round(v, 4) for k, v in self.recogniser.posterior.items()})
+            ctx.metric("recognised", self.recogniser.current)
             if self.p.truth is not None:
-                ctx.metric("recognised_true", int(self.posterior.recognised == self.p.truth))
+                ctx.metric("recognised_true", int(self.recogniser.current == self.p.truth))
             self._changed = False
 
     def server_params(self, params: dict[str, Any]) -> None:
-        """Keep the server's parameters the planner uses (those it knows by name)."""
+        """Keep the server's parameters the planner and the recogniser use (those they know
+        by name)."""
         self.server = ServerParams(**{k: v for k, v in params.items()
                                       if k in ServerParams.model_fields})
+        self.recogniser.params = self.server
 
     def referee(self, message: str) -> None:
-        """Start a set play of ours, or end the one being watched; every message (cards
-        too, goals untrimmed) is the play mode."""
+        """Start a set play of ours (planned at the next view); the play mode follows the
+        referee."""
         ours = tuple(f"{m}_{self.side}" for m in OUR_SET_PLAYS)
         if message in ours and self.play_mode != message:
             self.pending = True
-            self.watch = None
-        if message == "play_on" and self.play_mode in ours and self.view is not None:
-            v = self.view
-            self.watch = {"start": self.time, "opponents": v["opponents"].copy(),
-                          "ours": v["ours"].copy(), "ball": [v["ball"].copy()],
-                          "path": [v["ours"].copy()]}
-        elif message != "play_on":
-            self.watch = None  # a stoppage cuts the observation short
-        self.play_mode = message
+        super().referee(message)
 
     def _frame(self, msg: dict[str, Any]) -> dict[str, Any]:
         """The view in our team's coordinates: ball, our players and opponents by unum."""
@@ -162,24 +164,7 @@ class SetPlayCoach(SensingCoach):
             return str(self.p.truth)
         if self.p.model == "default":
             return self.p.default
-        return self.posterior.recognised
-
-    def _observe(self) -> None:
-        w, v = self.watch, self.view
-        if w is None or v is None or len(v["opponents"]) != len(w["opponents"]):
-            return
-        w["ball"].append(v["ball"].copy())
-        w["path"].append(v["ours"].copy())
-        if self.time - w["start"] < self.p.observe_delta:
-            return
-        play = SetPlay(opponents=w["opponents"], attackers=w["ours"], ball=np.array(w["ball"]),
-                       goal=np.array([GOAL_X, 0.0]), observed=v["opponents"],
-                       attacker_path=np.array(w["path"]))
-        self.posterior.update(play)
-        if self.plays:
-            self.plays[-1]["recognised_after"] = self.posterior.recognised
-        self.watch = None
-        self._changed = True
+        return self.recogniser.current
 
     # ---- planning -------------------------------------------------------------------------
 
