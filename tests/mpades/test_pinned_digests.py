@@ -10,8 +10,9 @@ trace) and its event count:
   must give the same digest;
 * every condition of every study under ``experiments/studies`` at the
   study's first seed, its config built exactly as the experiments harness
-  builds it (:func:`experiments.plan.expand`); ``limitations`` in its quick
-  variant (60 episodes), the others as planned;
+  builds it (:func:`experiments.plan.expand`); ``limitations`` and the four
+  soccer studies in their quick variants (the runs ``make test`` also makes),
+  the others as planned;
 * a selection of those again with subprocess hosts (two worker processes),
   and the bench workload with a protocol agent that does not import mpades:
   parallel runs must give the serial digest.
@@ -40,7 +41,9 @@ ROOT = Path(__file__).resolve().parents[2]
 ECHO_CLIENT = [sys.executable, str(ROOT / "examples" / "protocol" / "echo_agent.py")]
 
 # study name -> whether its quick variant is pinned (shorter runs, same code paths)
-STUDIES = {"bench_example": False, "amdp_maze": False, "limitations": True}
+STUDIES = {"bench_example": False, "amdp_maze": False, "limitations": True,
+           "opponent_models": True, "set_plays": True, "soccer_amdp": True,
+           "soccer_amdp_games": True}
 
 
 def example(name: str) -> dict[str, Any]:
@@ -93,7 +96,9 @@ def digest_of(data: dict[str, Any], hosts: str = "inprocess", out: Path | None =
     return summary["digest"], summary["events"]
 
 
-# case -> (digest, events), recorded before the hot-path rewrite of issue 16.
+# case -> (digest, events), recorded before the hot-path rewrite of issue 16; the soccer
+# studies' quick runs were added later (in them the coached and uncoached levels of the two
+# soccer_amdp studies have the same events: their coaches learn no rule from the tiny corpus).
 PINNED: dict[str, tuple[str, int]] = {
     'example:bench.toml': ('25a2b438462d4caa653c895bd8cbe3a93d987abe3b7463ff118de6dbe895be78', 8988),
     'example:coin_world.toml': ('16c40c76e7084e459fb741ba4132e9a12dea85847a030bfd4b4b312d94ac6b29', 320),
@@ -150,6 +155,18 @@ PINNED: dict[str, tuple[str, int]] = {
     'study:limitations:coach=adaptive,limitation=memory_25': ('b5da85983a962422eacd272fa55094265f4b3a8ef590d0e9484b227b73f6dbd8', 29776),
     'study:limitations:coach=adaptive,limitation=distrust_exp3': ('19c14ec139e303bcbd1ecb386eecdd7616b4e1b72fd4552879e42bdfc1299476', 30170),
     'study:limitations:coach=adaptive,limitation=distrust_mw': ('a3247bbf53f689d9129dabb6f5154a013edd5eb5458f7b1333c006c28cad23d6', 22412),
+    'study:opponent_models:opponent=short_pass': ('118286f1b733b3daaac93f4a29ebee5a2163a6801c158a0e30a0294d19105fc2', 12480),
+    'study:opponent_models:opponent=long_ball': ('7667d8e13fe70d5823fe1a025a9a3f4fe77d0eca261fe115d88b99fc0cf79a60', 12566),
+    'study:opponent_models:opponent=dribblers': ('43e69ba63dceb9709b61352bdf47fd33751e66146dae18592cc57ff874983a73', 12567),
+    'study:opponent_models:opponent=pressing': ('ba120e9facf1745b495566a1c25c5ccb5289ec5378d8f676b098fb3bd990eba6', 12608),
+    'study:set_plays:opponent=long_ball,plan=mastn_oracle': ('73d80789e295acbf7ea4962fc56473112534ac2becc4ad450fccce26660ac0b5', 4179),
+    'study:set_plays:opponent=long_ball,plan=fixed': ('05fb73263fc629ce822c3dacc3d761282af629bed4e041a9232b47397bd58870', 4145),
+    'study:soccer_amdp:team=advised,advice=none': ('da27dd4903ad3624ea6dbadd4440302b00110031f52cf9382f891bd9bd15916f', 16908),
+    'study:soccer_amdp:team=advised,advice=g1': ('da27dd4903ad3624ea6dbadd4440302b00110031f52cf9382f891bd9bd15916f', 16908),
+    'study:soccer_amdp:team=utility,advice=none': ('5eff9b893127694387d3df78c1c880013c83d40d5fbd526b0bb6c7b511f3a439', 10735),
+    'study:soccer_amdp:team=utility,advice=g1': ('5eff9b893127694387d3df78c1c880013c83d40d5fbd526b0bb6c7b511f3a439', 10735),
+    'study:soccer_amdp_games:opponent=short_pass,coach=none': ('d5ac40a25c8e663fa2a7165446052dd8c53db9d080711803c4322f18af1562ba', 26587),
+    'study:soccer_amdp_games:opponent=short_pass,coach=amdp': ('d5ac40a25c8e663fa2a7165446052dd8c53db9d080711803c4322f18af1562ba', 26587),
     'protocol:bench': ('779d8adc10840ce317c41d35d06b9a0554413fc26a41e5a4ba2a58da4e4798ef', 2990),
 }
 
