@@ -97,7 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, help="folder for recognition.png")
     parser.add_argument("--games", type=Path, help="an opponent_models results database")
     parser.add_argument("--metric", default="correct",
-                        help="with --games: correct, correct_fitted, correct_full_pace or correct_still")
+                        help="with --games: correct, correct_fitted, correct_full_pace, "
+                             "correct_still or correct_blind")
     args = parser.parse_args(argv)
     if args.games:
         try:
