@@ -65,6 +65,8 @@ def test_the_coach_observes_the_set_plays_the_log_shows_and_recognises_fall_back
     assert coach["posterior"]["fall_back"] > 0.99
     # the models without momentum and chaser, reported beside, name it too
     assert coach["correct_still_at_3"] == 1 and len(coach["correct_still"]) == 4
+    # and so do the models without the defenders' views
+    assert coach["correct_blind_at_3"] == 1 and len(coach["correct_blind"]) == 4
 
 
 def test_set_play_spots_stay_in_their_areas():

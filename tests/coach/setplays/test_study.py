@@ -46,3 +46,21 @@ def test_quick_variant_runs_and_reports(tmp_path):
     assert set(verdicts) == {c.id for c in load_study(STUDY).claims}
     # two seeds test nothing: the quick variant checks the machinery, C1 gets a statistic
     assert verdicts["C1"]["statistic"] == "welch_p" and verdicts["C1"]["value"] is not None
+
+
+def test_the_recognising_coach_names_each_teams_model_in_an_episode():
+    """The S4 coach recognises with S3's recogniser: against pressing's markers (a goalie and
+    five defenders, the other players absent) and dribblers' fall-back it names the true model
+    after the episode's free kicks, and plans the first with the prior's hold."""
+    from mpades.config import parse_config
+    from mpades.runner import run
+
+    for opponent, seed in (("pressing", 100), ("dribblers", 100)):
+        cfg = episode_config(opponent, plays=3, spacing=60, plan="mastn", model="recognise",
+                             seed=seed)
+        coach = run(parse_config(cfg), None)["agent_metrics"]["coach"]
+        plays = coach["setplays"]
+        assert plays[0]["model"] == "hold"
+        assert coach["recognised"] == TRUE_MODEL[opponent], (opponent, plays)
+        assert coach["recognised_true"] == 1
+        assert sum("recognised_after" in p for p in plays) >= 2
