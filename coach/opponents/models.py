@@ -187,8 +187,10 @@ class MovementModel(ABC):
         if self.chaser > 0:
             chase = ChaseBall(sigma0=self.sigma0, slack=self.slack, outlier=self.outlier,
                               outlier_area=self.outlier_area, chaser=0.0)
-            logp = np.logaddexp(math.log1p(-self.chaser) + logp,
-                                math.log(self.chaser) + chase.predict(play).logpdf(play.observed))
+            chasing = play.memo(("chaser", self.sigma0, self.slack, self.outlier,
+                                 self.outlier_area),  # the same for every model and pace
+                                lambda: chase.predict(play).logpdf(play.observed))
+            logp = np.logaddexp(math.log1p(-self.chaser) + logp, math.log(self.chaser) + chasing)
         return float(logp.sum())
 
     def with_pace(self, pace: float) -> MovementModel:

@@ -14,7 +14,7 @@ Positions can come from anywhere: synthetic generators
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -131,24 +131,36 @@ class SetPlay:
         """The same situation with ``observed`` positions."""
         return replace(self, observed=np.asarray(observed, dtype=float))
 
+    def memo(self, key: Hashable, compute: Callable[[], np.ndarray]) -> np.ndarray:
+        """``compute()``, once per set play and ``key``: for values that depend on this set
+        play alone (a model weighed at nine paces asks for the same reach nine times).  The
+        array comes back read-only; :func:`dataclasses.replace` gives a new set play with an
+        empty cache."""
+        cache = self.__dict__.setdefault("_memo", {})
+        if key not in cache:
+            value = np.asarray(compute())
+            value.setflags(write=False)
+            cache[key] = value
+        return cache[key]
+
     def reach(self) -> np.ndarray:
         """(n,) the farthest each opponent can be from its start after ``delta`` cycles."""
-        return np.array([d.reach(self.delta) for d in self.dynamics])
+        return self.memo("reach", lambda: np.array([d.reach(self.delta) for d in self.dynamics]))
 
     def carry(self) -> np.ndarray:
         """(n, 2) how far each opponent's motion at the start carries it in ``delta`` cycles
         (:meth:`~coach.opponents.reach.PlayerDynamics.carry`; zero for one standing still)."""
-        return np.array([d.carry(v, self.delta) for d, v in
-                         zip(self.dynamics, self.velocity, strict=True)])
+        return self.memo("carry", lambda: np.array([d.carry(v, self.delta) for d, v in
+                                                    zip(self.dynamics, self.velocity, strict=True)]))
 
     def carried(self) -> np.ndarray:
         """(n, 2) where each opponent's motion at the start alone takes it: the start plus
         :meth:`carry`, where the models' movements begin."""
-        return self.opponents + self.carry()
+        return self.memo("carried", lambda: self.opponents + self.carry())
 
     def steps(self) -> np.ndarray:
         """(n, delta) the distance each opponent can cover in each cycle, from rest."""
-        return np.array([d.steps(self.delta) for d in self.dynamics])
+        return self.memo("steps", lambda: np.array([d.steps(self.delta) for d in self.dynamics]))
 
 
 def _side_indices(side: str) -> slice:

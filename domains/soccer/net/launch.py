@@ -383,6 +383,7 @@ def serve_launched(config: dict, out: Path, gateway: Any,
     host = "127.0.0.1" if gateway.host in ("", "0.0.0.0") else gateway.host
     launcher = Launcher(host, gateway.ports[0], out, coach_port=gateway.ports[1],
                         olcoach_port=gateway.ports[2])
+    over = False
     try:
         sides = [side for side in ("l", "r") if side in commands]
         for i, side in enumerate(sides):
@@ -393,10 +394,9 @@ def serve_launched(config: dict, out: Path, gateway: Any,
             lambda slot: gateway.remotes[slot].addr if slot in gateway.remotes else None)
         gateway.abort_wait = launcher.failed
         summary = serve(config, out, gateway)
-    except BaseException:
-        launcher.close()
-        raise
-    launcher.close(exit_wait_s=TEAM_EXIT_WAIT_S)  # the game is over: let the team quit first
+        over = True
+    finally:  # a game that is over lets the team quit first; an error ends it at once
+        launcher.close(exit_wait_s=TEAM_EXIT_WAIT_S if over else 0.0)
     return summary
 
 
