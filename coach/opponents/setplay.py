@@ -191,9 +191,10 @@ def view_seen(pos: np.ndarray, face: np.ndarray, start: int, delta: int, defendi
     ``pos`` (T, 22, 2) and ``face`` (T, 22) are the rows' positions and face directions
     (body + neck, degrees, global) of the left side's players then the right side's;
     ``defenders`` and ``attackers`` are the players kept of each side (0-based unum - 1;
-    default all eleven).  A missing player (NaN) sees nothing and is never seen.  In the view cone the server
-    always names a player's team (rcssserver 19's ``team_far_length`` covers the pitch);
-    a player within ``visible_distance`` outside it shows no team and is not counted.
+    default all eleven).  A missing player (NaN) sees nothing and is never seen.  In the
+    view cone the server always names a player's team (rcssserver 19's ``team_far_length``
+    covers the pitch); a player within ``visible_distance`` outside it shows no team and is
+    not counted.
     """
     if memory < 1 or not 0 < view_angle <= 360:
         raise ValueError(f"view_seen: memory >= 1 and 0 < view_angle <= 360 are required, "
