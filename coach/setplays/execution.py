@@ -24,6 +24,8 @@ agent name (``p<unum>``) and turns the plan into commands.  Each cycle
 Messages to say are queued: one ``say`` per cycle, each said ``repeat``
 times, since a listener hears one teammate a cycle and two speakers in the
 same cycle lose one message; the executors' ``latency`` must cover that.
+Where a listener hears a teammate only every other cycle (``in_a_row``, from
+the server's ``hear_*`` parameters) each message's repeats follow it at once.
 After its own last point the player plays its base behaviour again but keeps
 the executor running, so it still learns the rest (and reports it).
 """
@@ -56,11 +58,14 @@ class PlanRun:
     """Player ``unum``'s execution of ``plan``, started at step ``start`` (module docstring).
 
     ``hold_back``: cycles this player waits, past the moment it would start, before
-    each of its runs -- a receiver held back, to see a plan missed (0: none).
+    each of its runs -- a receiver held back, to see a plan missed (0: none);
+    ``in_a_row``: say each message's repeats right after it (listeners that hear a
+    teammate only every other cycle; see :meth:`_say`).
     """
 
     def __init__(self, plan: SetPlayPlan, unum: int, start: int, latency: int = 3,
-                 go_margin: int = 8, repeat: int = 2, hold_back: int = 0) -> None:
+                 go_margin: int = 8, repeat: int = 2, hold_back: int = 0,
+                 in_a_row: bool = False) -> None:
         self.plan = plan
         self.me = agent_name(unum)
         m = plan.mastn
@@ -68,6 +73,7 @@ class PlanRun:
         self.own = sorted(m.points_of(self.me))
         self.start = start
         self.go_margin, self.repeat, self.hold_back = go_margin, repeat, hold_back
+        self.in_a_row = in_a_row
         self.outbox: list[str] = []  #: messages not yet said
         self._again: list[str] = []  #: messages said, to be said again
         self.executed: dict[str, int] = {}  #: own point name -> step it ran
@@ -271,10 +277,19 @@ class PlanRun:
         return bool(self.outbox or self._again)
 
     def _say(self, cmds: Commands) -> None:
-        """Say the oldest new message, else repeat one (new news goes first)."""
-        if self.outbox:
+        """Say the next message: with ``in_a_row``, each ``repeat`` cycles in a row, the
+        oldest first; else the oldest new one, or a repeat when there is no news.
+
+        In a row when listeners hear a teammate only every other cycle (``hear_decay``
+        2): they then hear one of the two, where with A, B, A', B' they could hear A and
+        A' and never B.  Where they hear every cycle, new news goes first: it is heard
+        a cycle sooner, and the executors' windows are planned with a news latency."""
+        if self.in_a_row and self._again:
+            text = self._again.pop(0)
+        elif self.outbox:
             text = self.outbox.pop(0)
-            self._again += [text] * (self.repeat - 1)
+            repeats = [text] * (self.repeat - 1)
+            self._again = repeats + self._again if self.in_a_row else self._again + repeats
         elif self._again:
             text = self._again.pop(0)
         else:

@@ -124,7 +124,8 @@ class PlanPlayer(advised.AdvisedPlayer):
                 continue
             s = self.plan_style
             self.run = PlanRun(plan, wm.unum, wm.step, latency=s.plan_latency,
-                               go_margin=s.go_margin, hold_back=s.hold_back)
+                               go_margin=s.go_margin, hold_back=s.hold_back,
+                               in_a_row=not wm.rules.hears_every_cycle)
             self.runs.append(self.run)
 
 

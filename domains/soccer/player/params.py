@@ -53,6 +53,16 @@ class Rules:
     simulator_step: int = 100
     drop_ball_time: int = 100
     player_rand: float = 0.1
+    hear_max: int = 1
+    hear_inc: int = 1
+    hear_decay: int = 1
+
+    @property
+    def hears_every_cycle(self) -> bool:
+        """Whether a player can hear a teammate every cycle (its hearing capacity comes back
+        as fast as a message uses it up); with ``hear_decay`` 2 and ``hear_inc`` 1, only
+        every other cycle."""
+        return self.hear_decay <= self.hear_inc
 
     def update(self, params: dict[str, Any]) -> None:
         """Take the values of a ``server_param`` message."""

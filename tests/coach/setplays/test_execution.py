@@ -72,6 +72,29 @@ def test_teammates_learn_each_point_at_its_time_within_the_latency(clean):
     assert all("kick1" in plans[u]["learned"] for u in (10, 11))
 
 
+def test_under_a_tight_channel_notices_still_reach_every_teammate():
+    """Players that hear a teammate only every other cycle (hear_max 2, hear_decay 2, as
+    study S4's tight channel): each message's repeat follows it at once, so every
+    teammate learns every point the others ran, within the 6 cycles the executors then
+    allow.  With two notices' repeats interleaved (recvA, kick2, recvA, kick2) the others
+    heard recvA twice and never kick2, and called the plan off for want of its news (the
+    plans of the first S4 run never ran to the end under this channel)."""
+    cfg = episode_config(plays=1, defenders=0, seed=0, world={"hear_max": 2, "hear_decay": 2})
+    for agent in cfg["agents"]:  # the executors, and the coach's plans, allow 6 cycles of news
+        if agent["name"] in ("l9", "l10", "l11"):
+            agent["params"]["plan_latency"] = 6
+        elif agent["name"] == "coach":
+            agent["params"]["latency"] = 6
+    plans = _plans(run(parse_config(cfg))["agent_metrics"])
+    assert all("no news" not in p.get("abort", {}).get("reason", "") for p in plans.values())
+    executed = {name: t for p in plans.values() for name, t in p["executed"].items()}
+    for u, p in plans.items():
+        assert set(p["learned"]) | set(p["executed"]) >= set(executed), (u, p)
+        for name, (t, learned_at) in p["learned"].items():
+            if name != "start":
+                assert t == executed[name] and 0 < learned_at - t <= 6, (u, name, t, learned_at)
+
+
 def test_the_ball_went_kicker_receiver_shooter(clean):
     play = clean["trainer"]["plays"][0]
     ours = [u for _, side, u in play["touches"] if side == "l"]
