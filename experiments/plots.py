@@ -27,29 +27,50 @@ def save_figure(fig: Figure, path: Path) -> Path:
     return path
 
 
+#: above this many conditions the bars lie horizontally, one labelled row each
+HORIZONTAL_FROM = 9
+
+
 def bar_chart(path: Path, title: str, ylabel: str, conditions: Sequence[str],
               described: Sequence[Described], samples: Sequence[Sequence[float]],
               confidence: float = 0.95) -> Path:
-    """Bars of each condition's mean with its CI, and every run as a dot."""
-    width = max(5.0, 1.2 * len(conditions) + 2.0)
-    fig = Figure(figsize=(width, 4.2), layout="constrained")
+    """Bars of each condition's mean with its CI, and every run as a dot.
+
+    Up to :data:`HORIZONTAL_FROM` - 1 conditions stand side by side, their labels
+    under them; more lie in rows, top to bottom in the given order, so long
+    condition names stay readable."""
+    n = len(conditions)
+    horizontal = n >= HORIZONTAL_FROM
+    size = (9.0, 0.32 * n + 1.6) if horizontal else (max(5.0, 1.2 * n + 2.0), 4.2)
+    fig = Figure(figsize=size, layout="constrained")
     ax = fig.add_subplot()
-    x = np.arange(len(conditions))
+    x = np.arange(n)
     means = np.array([d.mean for d in described])
     low = np.array([d.ci_low for d in described])
     high = np.array([d.ci_high for d in described])
     err = np.vstack([np.nan_to_num(means - low), np.nan_to_num(high - means)])
-    ax.bar(x, means, color="#9ecae1", edgecolor="#3182bd", zorder=1,
-           label=f"mean, {confidence:.0%} CI")
-    ax.errorbar(x, means, yerr=err, fmt="none", ecolor="black", capsize=5, zorder=3)
+    label = f"mean, {confidence:.0%} CI"
+    if horizontal:
+        ax.barh(x, means, color="#9ecae1", edgecolor="#3182bd", zorder=1, label=label)
+        ax.errorbar(means, x, xerr=err, fmt="none", ecolor="black", capsize=3, zorder=3)
+    else:
+        ax.bar(x, means, color="#9ecae1", edgecolor="#3182bd", zorder=1, label=label)
+        ax.errorbar(x, means, yerr=err, fmt="none", ecolor="black", capsize=5, zorder=3)
     for i, values in enumerate(samples):
         if len(values):
             # Spread the dots evenly (not randomly) so the figure is reproducible.
             offsets = np.linspace(-0.25, 0.25, len(values)) if len(values) > 1 else [0.0]
-            ax.scatter(i + np.asarray(offsets), values, s=9, color="#08306b", alpha=0.6,
-                       zorder=2, label="runs" if i == 0 else None)
-    ax.set_xticks(x, [c.replace(",", "\n") for c in conditions])
-    ax.set_ylabel(ylabel)
+            at = i + np.asarray(offsets)
+            xy = (values, at) if horizontal else (at, values)
+            ax.scatter(*xy, s=9, color="#08306b", alpha=0.6, zorder=2,
+                       label="runs" if i == 0 else None)
+    if horizontal:
+        ax.set_yticks(x, list(conditions))
+        ax.invert_yaxis()  # the first condition on top
+        ax.set_xlabel(ylabel)
+    else:
+        ax.set_xticks(x, [c.replace(",", "\n") for c in conditions])
+        ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.legend(loc="best", fontsize="small")
     return save_figure(fig, path)
