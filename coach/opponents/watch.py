@@ -213,12 +213,11 @@ class SetPlayRecogniser:
             warnings.simplefilter("ignore", RuntimeWarning)
             return np.nan_to_num(np.nanmean(rows[:, team], axis=0))
 
-    def _paced(self, plays: list[SetPlay], *, first_run: bool = False
+    def _paced(self, plays: list[SetPlay], home: np.ndarray, *, first_run: bool = False
                ) -> tuple[list[str], np.ndarray]:
         """The models' names and ``ll[m, p]``: the summed log likelihood of ``plays`` under
         model m at pace p (:data:`PACES`); ``first_run``: the models without chaser and
         marking zone, as the first S3 run had them."""
-        home = self._home()
         models = (standard_models(home) if first_run else
                   standard_models(home, chaser=self.s.chaser, mark_within=self.s.mark_within))
         models = [m for name in self.s.models for m in models if m.name == name]
@@ -227,7 +226,8 @@ class SetPlayRecogniser:
         return [m.name for m in models], ll
 
     def _recognise(self) -> None:
-        names, ll = self._paced(self.plays)
+        home = self._home()  # the same for every pass below
+        names, ll = self._paced(self.plays, home)
         marginal = logsumexp(ll, axis=1) - np.log(len(PACES))  # the pace summed out
         post = np.exp(marginal - logsumexp(marginal))
         best = np.argmax(ll, axis=1)  # each model's maximum-likelihood pace (ties: full pace)
@@ -242,9 +242,9 @@ class SetPlayRecogniser:
         # the same, pace summed out, with the models of the first run (opponents standing at
         # the kick, nobody going for the ball, marking at any distance): for comparison
         still = [replace(play, velocity=None, seen=None) for play in self.plays]
-        _, ll_still = self._paced(still, first_run=True)
+        _, ll_still = self._paced(still, home, first_run=True)
         self.recognised_still.append(names[int(np.argmax(logsumexp(ll_still, axis=1)))])
         # and with every attacker known to every defender (the third run's models)
         blind = [replace(play, seen=None) for play in self.plays]
-        _, ll_blind = self._paced(blind)
+        _, ll_blind = self._paced(blind, home)
         self.recognised_blind.append(names[int(np.argmax(logsumexp(ll_blind, axis=1)))])

@@ -288,8 +288,7 @@ class PlanRun:
             text = self._again.pop(0)
         elif self.outbox:
             text = self.outbox.pop(0)
-            repeats = [text] * (self.repeat - 1)
-            self._again = repeats + self._again if self.in_a_row else self._again + repeats
+            self._again += [text] * (self.repeat - 1)  # in a row: _again was empty
         elif self._again:
             text = self._again.pop(0)
         else:

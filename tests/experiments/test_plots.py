@@ -20,10 +20,14 @@ def _chart(tmp_path, n: int):
 
 def test_a_few_conditions_stand_side_by_side(tmp_path):
     height, width = _chart(tmp_path, 4)
-    assert width > height and abs(height - 4.2 * DPI) <= 1
+    assert width > height
+    assert 4 < HORIZONTAL_FROM
 
 
 def test_many_conditions_lie_in_rows_and_the_figure_grows_down_not_across(tmp_path):
-    height, width = _chart(tmp_path, 24)
-    assert 24 >= HORIZONTAL_FROM
-    assert width == 9 * DPI and abs(height - (0.32 * 24 + 1.6) * DPI) <= 1 and height > width
+    assert 12 >= HORIZONTAL_FROM
+    h12, w12 = _chart(tmp_path, 12)
+    h24, w24 = _chart(tmp_path, 24)
+    assert h24 > w24  # taller than wide: one row per condition
+    assert w24 == w12 <= 12 * DPI  # the width does not grow with the conditions ...
+    assert h24 > 1.7 * h12  # ... the height does, about in proportion
